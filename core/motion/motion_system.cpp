@@ -68,7 +68,7 @@ MotionEquations assembleMotions(const MotionSystem& sys, double speed, int headi
         eq.stiffness.block<6, 6>(6 * b, 6 * b) = body.stiffness + body.externalStiffness;
         Matrix6d extra = body.externalDamping;
         if (body.viscousDamping)
-            extra += body.viscousDamping(speed, body.rollVelocityAmplitude);
+            extra += body.viscousDamping(speed, w, body.rollVelocityAmplitude);
         eq.damping.block<6, 6>(6 * b, 6 * b) += extra;
     }
     if (sys.couplingStiffness.size())
@@ -205,14 +205,19 @@ RollLinearisation linearizeRollDamping(MotionSystem& sys, int body, double speed
     const double factor = std::sqrt(9.0 * kPi / 8.0);
     RollLinearisation r;
     double sigma = -1.0;
+    double peakOmegaE = 0.0; // |ω_e| of the largest roll response (when ω_φ is not known)
     for (r.iterations = 1; r.iterations <= maxIterations; ++r.iterations) {
         double m0 = 0.0, m2 = 0.0;
-        double prevV = 0.0, prevA = 0.0;
+        double prevV = 0.0, prevA = 0.0, peak = -1.0;
         for (std::size_t i = 0; i < omegas.size(); ++i) {
             const MotionSolution s = solveMotions(sys, speed, heading, omegas[i]);
             const double sw = spectrum(omegas[i]);
             const double a = std::norm(s.xi(roll)) * sw;
             const double v = a * s.omegaE * s.omegaE;
+            if (std::norm(s.xi(roll)) > peak) {
+                peak = std::norm(s.xi(roll));
+                peakOmegaE = std::abs(s.omegaE);
+            }
             if (i > 0) {
                 const double dw = omegas[i] - omegas[i - 1];
                 m0 += 0.5 * (a + prevA) * dw;
@@ -239,7 +244,9 @@ RollLinearisation linearizeRollDamping(MotionSystem& sys, int body, double speed
         r.iterations = maxIterations;
     r.rollVelocityAmplitude = mb.rollVelocityAmplitude;
     if (mb.viscousDamping)
-        r.equivalentRollDamping = mb.viscousDamping(speed, mb.rollVelocityAmplitude)(3, 3);
+        r.equivalentRollDamping =
+            mb.viscousDamping(speed, mb.rollFrequency > 0.0 ? mb.rollFrequency : peakOmegaE,
+                              mb.rollVelocityAmplitude)(3, 3);
     return r;
 }
 

@@ -3,7 +3,8 @@
 // transfer functions derived from them (conventions.md; e^{iω_e t}; phases relative to the
 // incident wave crest at the study origin; per unit wave amplitude):
 //
-//   [ −ω_e² (M + A(U, ω_e)) + iω_e (B(U, ω_e) + B_visc + B_ext) + C + C_ext ] ξ = F(U, ω, μ)
+//   [ −ω_e² (M + A(U, ω_e)) + iω_e (B(U, ω_e) + B_visc(U, |ω_e|) + B_ext) + C + C_ext ] ξ
+//       = F(U, ω, μ)
 //
 // M, C, B_visc, B_ext, C_ext per body (block diagonal) plus optional 6N x 6N coupling matrices
 // between bodies (lines, fenders); A, B, F from the database with the forward-speed correction
@@ -39,9 +40,15 @@ struct MotionBody {
     /// Roll velocity amplitude (rad/s) at which amplitude-dependent damping is linearised:
     /// ω_φ φa for regular waves; sqrt(9π/8) σ_φ̇ after statistical linearisation.
     double rollVelocityAmplitude = 0.0;
-    /// Additional (viscous, appendage) damping matrix at speed U (m/s) and roll velocity
-    /// amplitude (rad/s), N s/m ... about the reference point, study axes. May be empty.
-    std::function<Matrix6d(double speed, double rollVelocityAmplitude)> viscousDamping;
+    /// Natural roll frequency ω_φ (rad/s; 0 = unknown): the frequency at which
+    /// linearizeRollDamping reports the equivalent roll damping.
+    double rollFrequency = 0.0;
+    /// Additional (viscous, appendage) damping matrix at speed U (m/s), encounter frequency
+    /// |ω_e| (rad/s, >= 0: the function must accept 0) and roll velocity amplitude (rad/s),
+    /// N s/m ... about the reference point, study axes; evaluated at every frequency of the
+    /// equations of motion. May be empty.
+    std::function<Matrix6d(double speed, double omegaE, double rollVelocityAmplitude)>
+        viscousDamping;
 };
 
 /// The coupled problem. `hydro` is not owned and must outlive the system.
@@ -127,12 +134,15 @@ ElevationParts freeSurfaceElevation(const MotionSystem& system, const MotionSolu
 /// at speed U: iterates σ_φ̇² = ∫ |ω_e ξ₄(ω)|² S(ω) dω (trapezoid over `omegas`) and the
 /// equivalent roll velocity amplitude sqrt(9π/8) σ_φ̇ (which makes a quadratic damping B_q φ̇|φ̇|
 /// linearise to sqrt(8/π) B_q σ_φ̇, Roberts & Spanos 1990) until σ changes by less than
-/// `tolerance` (relative). Leaves the converged amplitude in system.bodies[body].
+/// `tolerance` (relative). Leaves the converged amplitude in system.bodies[body]. The viscous
+/// damping is evaluated at each |ω_e| inside every iteration (MotionBody::viscousDamping);
+/// equivalentRollDamping is its (4,4) at the natural roll frequency (MotionBody::rollFrequency,
+/// or the highest-roll-response frequency of the last sweep when that is 0).
 struct RollLinearisation {
     double rollVelocityRms = 0.0;       ///< σ_φ̇, rad/s
     double rollRms = 0.0;               ///< σ_φ, rad
     double rollVelocityAmplitude = 0.0; ///< sqrt(9π/8) σ_φ̇
-    double equivalentRollDamping = 0.0; ///< (4,4) of the viscous damping at convergence
+    double equivalentRollDamping = 0.0; ///< (4,4) of the viscous damping at convergence, at ω_φ
     int iterations = 0;
     bool converged = false;
 };

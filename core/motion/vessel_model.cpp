@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -72,6 +74,41 @@ IkedaInput ikedaInput(const Vessel& v, const VesselModelOptions& o)
     return in;
 }
 
+/// B44(ω) of one body of a database, piecewise linear as interpolateRadiation (0 at ω = 0
+/// below the range, B(ω_n) ω_n / ω above), kept by value so that the damping function does not
+/// refer to the database.
+struct RollWaveDamping {
+    std::vector<double> omega, b44;
+    double at(double w) const
+    {
+        if (omega.empty())
+            return 0.0;
+        if (w <= omega.front())
+            return b44.front() * w / omega.front();
+        if (w >= omega.back())
+            return b44.back() * omega.back() / w;
+        const auto it = std::upper_bound(omega.begin(), omega.end(), w);
+        const std::size_t i = static_cast<std::size_t>(it - omega.begin());
+        const double t = (w - omega[i - 1]) / (omega[i] - omega[i - 1]);
+        return (1.0 - t) * b44[i - 1] + t * b44[i];
+    }
+};
+
+RollWaveDamping rollWaveDamping(const HydroDatabase& db, int body)
+{
+    std::vector<std::pair<double, double>> v;
+    for (const HydroFrequencyResult& f : db.frequencies)
+        if (f.ok)
+            v.emplace_back(f.omega, f.damping(6 * body + 3, 6 * body + 3));
+    std::sort(v.begin(), v.end());
+    RollWaveDamping r;
+    for (const auto& [w, b] : v) {
+        r.omega.push_back(w);
+        r.b44.push_back(b);
+    }
+    return r;
+}
+
 } // namespace
 
 RollDampingComponents vesselRollDamping(const Vessel& v, const HydroDatabase& db, int body,
@@ -134,16 +171,23 @@ VesselDynamics makeVesselDynamics(const Vessel& v, const Matrix6d& buoyancy,
     } else if (settings.model != RollDampingModel::None) {
         d.warnings.push_back(v.name + ": no natural roll frequency, roll damping model ignored");
     }
-    const double b44 =
-        wRoll > 0.0 ? interpolateRadiation(db, wRoll).damping(6 * body + 3, 6 * body + 3) : 0.0;
-    d.body.viscousDamping = [=](double speed, double rollVelocity) {
+    d.body.rollFrequency = wRoll;
+    // Potential roll damping B44(ω) of this body at the database frequencies, for the wave
+    // speed factor of Ikeda's method at any ω (interpolated as coefficients.h documents).
+    const RollWaveDamping wave = rollWaveDamping(db, body);
+    const double wFloor = frequencyRange(db).first;
+    d.body.viscousDamping = [=](double speed, double omegaE, double rollVelocity) {
         Matrix6d b = appendageDamping(app, speed, rho);
         if (wRoll > 0.0) {
             if (settings.model == RollDampingModel::PercentCritical)
                 b(3, 3) += 0.01 * settings.percentCritical * critical;
             else if (settings.model == RollDampingModel::Ikeda && rollVelocity > 0.0) {
+                // Ikeda's B(ω, φa, U) at the encounter frequency (floored at the lowest
+                // computed frequency, like the speed terms of motion_system.h), for the roll
+                // amplitude of the linearisation φa = v / ω_φ.
+                const double w = std::max(std::abs(omegaE), wFloor);
                 RollDampingComponents c =
-                    ikedaRollDamping(ik, wRoll, rollVelocity / wRoll, std::abs(speed), b44);
+                    ikedaRollDamping(ik, w, rollVelocity / wRoll, std::abs(speed), wave.at(w));
                 c.appendages = 0.0; // already in b
                 b(3, 3) += c.additional();
             }

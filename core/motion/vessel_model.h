@@ -13,11 +13,22 @@
 //   none              appendage lift only;
 //   percent_critical  B44 += (p/100) 2 sqrt(C44 I_roll(ω_φ)) (I_roll as natural_periods.h),
 //                     ADDED to the potential damping, speed independent; + appendage lift;
-//   ikeda             RollDampingComponents::additional() of roll_damping.h, evaluated at the
-//                     natural roll frequency ω_φ and amplitude φa = v/ω_φ (v = the MotionBody's
-//                     roll velocity amplitude, initially ω_φ × reference_roll_amplitude), with
-//                     the potential B44(ω_φ) from the database; + appendage lift.
-// All of it is evaluated at ω_φ (where viscous roll damping matters) and used at every ω_e.
+//   ikeda             RollDampingComponents::additional() of roll_damping.h, evaluated at EACH
+//                     encounter frequency ω = max(|ω_e|, lowest computed frequency) of the
+//                     equations of motion, at the roll amplitude of the linearisation
+//                     φa = v/ω_φ (v = the MotionBody's roll velocity amplitude, initially
+//                     ω_φ × reference_roll_amplitude; after statistical linearisation
+//                     sqrt(9π/8) σ_φ̇, so φa is the amplitude of the narrow-band roll at its
+//                     natural frequency ω_φ), with the potential B44(ω) of the database for the
+//                     wave speed factor; + appendage lift. Ikeda's components are harmonic
+//                     equivalents B(ω, φa, U): friction ∝ ω C_f ∝ sqrt(ω) (times 1 + 4.1U/(ωL)),
+//                     eddy ∝ ω φa (times the speed factor in K = ωL/U), bilge keels ∝ ω̂ f(φa),
+//                     lift ∝ U (no ω). At ω = ω_φ this is the value evaluated once at ω_φ
+//                     before (tests/unit/motion). The alternative of a fixed roll VELOCITY
+//                     amplitude (φa = v/ω, making the eddy term frequency independent) was not
+//                     chosen: it drives Kawahara's bilge-keel regression (fitted for φa ≤ ~15°)
+//                     far outside its range at low ω.
+//   percent_critical  and the appendage lift are frequency independent.
 
 #include "hydro/hydro_result.h"
 #include "mesh/hydrostatics.h"
@@ -60,8 +71,9 @@ VesselDynamics makeVesselDynamics(const Vessel& vessel, const Matrix6d& buoyancy
                                   const HydroDatabase& db, int body,
                                   const VesselModelOptions& options = {});
 
-/// Roll damping components of a vessel at speed U (m/s), roll amplitude φa (rad), at its natural
-/// roll frequency `omegaRoll`; appendages = roll part of the foil damping.
+/// Roll damping components of a vessel at speed U (m/s), roll amplitude φa (rad), at roll
+/// frequency `omegaRoll` (its natural roll frequency for the report of `vessel info`; any ω for
+/// the per-frequency value); appendages = roll part of the foil damping.
 RollDampingComponents vesselRollDamping(const Vessel& vessel, const HydroDatabase& db, int body,
                                         double omegaRoll, double speed, double rollAmplitude,
                                         double criticalRollDamping,

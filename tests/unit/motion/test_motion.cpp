@@ -552,7 +552,7 @@ private slots:
         // Quadratic roll damping Bq φ̇|φ̇| -> harmonic equivalent (8/3π) Bq v (v = amplitude):
         // with the statistical amplitude v = sqrt(9π/8) σ this is sqrt(8/π) Bq σ.
         const double bq = 5e6;
-        b.viscousDamping = [bq](double, double v) {
+        b.viscousDamping = [bq](double, double, double v) {
             Matrix6d m = Matrix6d::Zero();
             m(3, 3) = 8.0 / (3.0 * kPi) * bq * v;
             return m;
@@ -591,6 +591,113 @@ private slots:
         }
         QVERIFY(std::abs(std::sqrt(m2) / r.rollVelocityRms - 1.0) < 1e-3);
     }
+    void ikedaFrequencyTrend()
+    {
+        // Analytic ω dependence of Ikeda's components at a fixed roll amplitude (roll_damping.h):
+        // friction B_F ∝ ω C_f with C_f ∝ (T)^{-1/2}, T = 2π/ω  ->  B_F ∝ sqrt(ω) at U = 0, times
+        // (1 + 4.1 U/(ωL)) at speed; eddy B_E ∝ ω̂ φa ∝ ω at U = 0; bilge keels ∝ ω̂ ∝ ω;
+        // lift has no ω. Exact identities of the formulas: 1e-12.
+        IkedaInput in;
+        in.particulars = {175.0, 25.4, 9.5, 0.572, 0.97, 2.0}; // S175
+        in.og = -(9.55 - 9.5);
+        in.bilgeKeels = {{43.75, 0.45, Eigen::Vector3d(0, -11, -8)}};
+        const double w = 2 * kPi / 20.0, phi = degToRad(5.0), u = knotsToMs(20.0);
+        const RollDampingComponents a = ikedaRollDamping(in, w, phi, 0.0, 0.0);
+        const RollDampingComponents b = ikedaRollDamping(in, 2 * w, phi, 0.0, 0.0);
+        QVERIFY(std::abs(b.friction / a.friction - std::sqrt(2.0)) < 1e-12);
+        QVERIFY(std::abs(b.eddy / a.eddy - 2.0) < 1e-12);
+        QVERIFY(std::abs(b.bilgeKeel / a.bilgeKeel - 2.0) < 1e-12);
+        const RollDampingComponents as = ikedaRollDamping(in, w, phi, u, 0.0);
+        const RollDampingComponents bs = ikedaRollDamping(in, 2 * w, phi, u, 0.0);
+        const double speedRatio = (1.0 + 4.1 * u / (2 * w * 175.0)) / (1.0 + 4.1 * u / (w * 175.0));
+        QVERIFY(std::abs(bs.friction / as.friction - std::sqrt(2.0) * speedRatio) < 1e-12);
+        QCOMPARE(bs.lift, as.lift);
+    }
+    void vesselIkedaDampingPerFrequency()
+    {
+        // The vessel's damping function is Ikeda's B(ω, φa = v/ω_φ, U) at every |ω_e|: at the
+        // natural roll frequency it equals the value evaluated once at ω_φ (the former model),
+        // elsewhere it follows vesselRollDamping at that ω (identity: 1e-9 relative).
+        HydroDatabase db = wamitHemisphere();
+        Vessel v = parseVessel(kVesselJson, "t.json");
+        v.mass = kRho * 2.0 / 3.0 * kPi * std::pow(kA, 3);
+        v.centreOfGravity = Eigen::Vector3d(0, 0, -2.0);
+        v.radiiOfGyration = Eigen::Vector3d(2.5, 2.5, 2.5);
+        v.rollDamping.model = RollDampingModel::Ikeda;
+        v.rollDamping.referenceRollAmplitude = degToRad(5.0);
+        const VesselDynamics d = makeVesselDynamics(v, hemisphereBuoyancy(), db, 0);
+        const double wr = 2 * kPi / d.periods.roll;
+        QVERIFY(std::abs(d.body.rollFrequency - wr) < 1e-12);
+        const double crit = 0.0; // not used by the Ikeda model
+        const double vel = wr * degToRad(5.0);
+        for (double u : {0.0, 5.0}) {
+            const double atRoll = d.body.viscousDamping(u, wr, vel)(3, 3);
+            const double old = vesselRollDamping(v, db, 0, wr, u, degToRad(5.0), crit).additional();
+            QVERIFY2(std::abs(atRoll - old) < 1e-9 * std::abs(old),
+                     qPrintable(QString("U %1: %2 vs %3").arg(u).arg(atRoll).arg(old)));
+            for (double w : {0.5 * wr, 1.5 * wr}) {
+                const double got = d.body.viscousDamping(u, w, vel)(3, 3);
+                const double want =
+                    vesselRollDamping(v, db, 0, w, u, degToRad(5.0), crit).additional();
+                QVERIFY2(
+                    std::abs(got - want) < 1e-9 * std::abs(want),
+                    qPrintable(QString("U %1 ω %2: %3 vs %4").arg(u).arg(w).arg(got).arg(want)));
+                QVERIFY(std::abs(got - atRoll) > 1e-3 * atRoll); // it does depend on ω
+            }
+            // ω_e -> 0 (following seas) is accepted and floored at the lowest database ω.
+            const double w0 = frequencyRange(db).first;
+            QCOMPARE(d.body.viscousDamping(u, 0.0, vel)(3, 3),
+                     d.body.viscousDamping(u, w0, vel)(3, 3));
+        }
+    }
+    void linearisationWithPerFrequencyIkeda()
+    {
+        // Statistical linearisation with the per-frequency Ikeda damping converges, and the
+        // result is a fixed point (σ recomputed with the converged damping returns σ, 1e-3).
+        HydroDatabase db = wamitHemisphere();
+        Vessel v = parseVessel(kVesselJson, "t.json");
+        v.mass = kRho * 2.0 / 3.0 * kPi * std::pow(kA, 3);
+        v.centreOfGravity = Eigen::Vector3d(0, 0, -2.0);
+        v.radiiOfGyration = Eigen::Vector3d(2.5, 2.5, 2.5);
+        v.rollDamping.model = RollDampingModel::Ikeda;
+        v.rollDamping.referenceRollAmplitude = degToRad(5.0);
+        db.headings = {0.0};
+        for (auto& f : db.frequencies) { // roll excitation as in percentCriticalAndLinearisation
+            f.froudeKrylov(1) = f.froudeKrylov(0);
+            f.froudeKrylov(3) = -f.froudeKrylov(4);
+        }
+        const VesselDynamics d = makeVesselDynamics(v, hemisphereBuoyancy(), db, 0);
+        MotionSystem sys;
+        sys.hydro = &db;
+        sys.bodies = {d.body};
+        sys.bodies[0].externalStiffness(0, 0) = sys.bodies[0].externalStiffness(1, 1) = 1e4;
+        sys.bodies[0].externalStiffness(5, 5) = 1e5;
+        std::vector<double> omegas;
+        for (double w = 0.3; w <= 3.0 + 1e-9; w += 0.02)
+            omegas.push_back(w);
+        const double hs = 2.0, wp = 2 * kPi / 6.0;
+        auto pm = [=](double w) {
+            return 5.0 / 16.0 * hs * hs * std::pow(wp, 4) / std::pow(w, 5) *
+                   std::exp(-1.25 * std::pow(wp / w, 4));
+        };
+        for (double u : {0.0, 5.0}) {
+            MotionSystem s = sys;
+            const RollLinearisation r = linearizeRollDamping(s, 0, u, 0, omegas, pm);
+            qInfo("per-frequency Ikeda, U = %.0f m/s: %d iterations, converged %d, sigma_rate "
+                  "%.5f rad/s, B44eq(w_roll) %.4g",
+                  u, r.iterations, int(r.converged), r.rollVelocityRms, r.equivalentRollDamping);
+            QVERIFY(r.converged);
+            double m2 = 0.0, prev = 0.0;
+            for (std::size_t i = 0; i < omegas.size(); ++i) {
+                const MotionSolution m = solveMotions(s, u, 0, omegas[i]);
+                const double x = std::norm(m.xi(3)) * m.omegaE * m.omegaE * pm(omegas[i]);
+                if (i)
+                    m2 += 0.5 * (x + prev) * (omegas[i] - omegas[i - 1]);
+                prev = x;
+            }
+            QVERIFY(std::abs(std::sqrt(m2) / r.rollVelocityRms - 1.0) < 1e-3);
+        }
+    }
     void vesselDynamicsPercentCritical()
     {
         HydroDatabase db = wamitHemisphere();
@@ -603,7 +710,10 @@ private slots:
         const double wr = 2 * kPi / d.periods.roll;
         const double crit =
             2.0 * std::sqrt(d.body.stiffness(3, 3) * effectiveRollInertia(db, 0, d.body.mass, wr));
-        QVERIFY(std::abs(d.body.viscousDamping(0.0, 0.1)(3, 3) - 0.05 * crit) < 1e-6 * crit);
+        // Percent of critical is frequency independent: the same at ω_φ and 2 ω_φ.
+        QVERIFY(std::abs(d.body.viscousDamping(0.0, wr, 0.1)(3, 3) - 0.05 * crit) < 1e-6 * crit);
+        QVERIFY(std::abs(d.body.viscousDamping(0.0, 2 * wr, 0.1)(3, 3) - 0.05 * crit) <
+                1e-6 * crit);
         QVERIFY(std::abs(d.rollDamping.percentCritical - 0.05 * crit) < 1e-6 * crit);
     }
     void farApartPairOfUncoupledBodiesEqualsSingle()
