@@ -34,6 +34,8 @@ const char* kUsage =
     "  DIR/polar/<parameter>_<alone|interaction|difference>.csv  speed_kn,heading_deg,value\n"
     "  DIR/polar/<parameter>_<config>.png and .svg                the polar plots\n"
     "  DIR/summary.json  parameters, units, statistic, sea state, maxima and where, provenance\n"
+    "                    of every stage (panel solutions, motions, statistics, polar grids:\n"
+    "                    computed or from the cache)\n"
     "Cache: --cache FILE, else $DAVIT_CACHE, else ~/.cache/davit/cache.sqlite.";
 
 json maximumOf(const PolarGrid& g)
@@ -145,6 +147,16 @@ int runRun(Args& args)
                         {"seconds", p.seconds}});
     summary["hydrodynamics"] = prov;
     summary["solver_calls"] = r.solverCalls;
+    // Where motions, statistics and polar grids came from ("computed", "from cache").
+    json results = json::array();
+    for (const auto& p : r.resultProvenance)
+        results.push_back({{"stage", p.stage},
+                           {"key", p.key},
+                           {"source", p.source},
+                           {"seconds", p.seconds},
+                           {"stored_seconds", p.storedSeconds}});
+    summary["results"] = results;
+    summary["motion_solves"] = r.motionSolves;
     summary["cache"] = options.cachePath.string();
     summary["timings_s"] = {{"total", seconds},
                             {"hydro", r.secondsHydro},
@@ -156,6 +168,13 @@ int runRun(Args& args)
         std::printf("davit-cli run: %zu polar grids (%d plots) in %s/polar, summary.json; %d "
                     "panel-method frequencies solved, %.1f s\n",
                     r.grids.size(), plots, dir.string().c_str(), r.solverCalls, seconds);
+    if (!quiet) {
+        for (const auto& p : r.provenance)
+            std::printf("  panel solution %-10s %d frequencies from cache, %d computed\n",
+                        p.configuration.c_str(), p.fromCache, p.computed);
+        for (const auto& p : r.resultProvenance)
+            std::printf("  %-25s %s (%.2f s)\n", p.stage.c_str(), p.source.c_str(), p.seconds);
+    }
     return 0;
 }
 

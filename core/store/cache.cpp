@@ -57,13 +57,26 @@ CREATE INDEX result_blob_last_used ON result_blob(last_used);
 CREATE INDEX hydro_run_last_used ON hydro_run(last_used);
 )sql";
 
+// Version 2: result blobs (motion results, statistics, polar grids, cached by the study
+// pipeline) record the seconds their computation took, so that a reuse can say what it saved;
+// rows of version 1 get 0 (unknown). An index on kind serves db info and per-kind lookups.
+constexpr const char* kSchemaV2 = R"sql(
+ALTER TABLE result_blob ADD COLUMN seconds REAL NOT NULL DEFAULT 0;
+CREATE INDEX result_blob_kind ON result_blob(kind);
+)sql";
+
+} // namespace
+
 const std::vector<Migration>& cacheMigrations()
 {
     static const std::vector<Migration> m = {
         {0, "hydro runs, frequency rows, result blobs", [](Database& db) { db.exec(kSchemaV1); }},
+        {1, "compute time of result blobs", [](Database& db) { db.exec(kSchemaV2); }},
     };
     return m;
 }
+
+namespace {
 
 // The tables and columns check() expects (in order).
 const std::map<std::string, std::vector<std::string>>& expectedColumns()
@@ -73,7 +86,7 @@ const std::map<std::string, std::vector<std::string>>& expectedColumns()
          {"key", "description", "created", "last_used", "complete", "completed", "metadata",
           "run_data"}},
         {"hydro_frequency", {"run_key", "omega", "ok", "data", "created"}},
-        {"result_blob", {"kind", "key", "data", "meta", "created", "last_used"}},
+        {"result_blob", {"kind", "key", "data", "meta", "created", "last_used", "seconds"}},
         {"schema_version", {"version", "applied", "description"}},
     };
     return c;
@@ -490,17 +503,18 @@ bool Cache::removeHydroRun(std::string_view key)
 // ---- blobs ----------------------------------------------------------------------------------
 
 void Cache::storeBlob(std::string_view kind, std::string_view key, const Bytes& data,
-                      std::string_view meta)
+                      std::string_view meta, double seconds)
 {
     requireKey(key, "blob");
     DAVIT_REQUIRE(!kind.empty(), "empty blob kind", {}, "e.g. \"motion\", \"polar\"",
                   "name the kind of result");
     Transaction tx(*m_db);
-    Statement st(*m_db,
-                 "INSERT INTO result_blob (kind, key, data, meta, created, last_used) "
-                 "VALUES (?1, ?2, ?3, ?4, ?5, ?5) ON CONFLICT(kind, key) DO UPDATE SET "
-                 "data = excluded.data, meta = excluded.meta, last_used = excluded.last_used");
+    Statement st(*m_db, "INSERT INTO result_blob (kind, key, data, meta, created, last_used, "
+                        "seconds) VALUES (?1, ?2, ?3, ?4, ?5, ?5, ?6) ON CONFLICT(kind, key) DO "
+                        "UPDATE SET data = excluded.data, meta = excluded.meta, "
+                        "last_used = excluded.last_used, seconds = excluded.seconds");
     st.bind(1, kind).bind(2, key).bindBlob(3, data).bind(4, meta).bind(5, now());
+    st.bind(6, std::isfinite(seconds) && seconds > 0.0 ? seconds : 0.0);
     st.exec();
     tx.commit();
 }
@@ -509,7 +523,7 @@ std::optional<BlobEntry> Cache::loadBlob(std::string_view kind, std::string_view
 {
     BlobEntry e;
     {
-        Statement st(*m_db, "SELECT data, meta, created, last_used FROM result_blob "
+        Statement st(*m_db, "SELECT data, meta, created, last_used, seconds FROM result_blob "
                             "WHERE kind = ?1 AND key = ?2");
         st.bind(1, kind).bind(2, key);
         if (!st.step())
@@ -520,6 +534,7 @@ std::optional<BlobEntry> Cache::loadBlob(std::string_view kind, std::string_view
         e.meta = st.columnText(1);
         e.created = st.columnInt(2);
         e.lastUsed = st.columnInt(3);
+        e.seconds = st.columnDouble(4);
     }
     try {
         const std::int64_t t = now();
@@ -711,45 +726,6 @@ void Cache::clear()
         tx.commit();
     }
     reclaimSpace();
-}
-
-// ---- polar grids ----------------------------------------------------------------------------
-
-Bytes encodePolarGrid(const PolarGrid& g)
-{
-    ByteWriter w;
-    w.raw("DPG1", 4);
-    w.u16(1);
-    w.str(g.parameter);
-    w.str(g.label);
-    w.str(g.unit);
-    w.str(g.statistic);
-    w.str(g.configuration);
-    w.str(g.seaState);
-    w.doubles(g.speeds);
-    w.doubles(g.headings);
-    w.matrix(g.values);
-    w.f64(g.limit);
-    return w.take();
-}
-
-PolarGrid decodePolarGrid(const Bytes& bytes, const std::string& what)
-{
-    ByteReader r(bytes, what);
-    r.header("DPG1", 1);
-    PolarGrid g;
-    g.parameter = r.str();
-    g.label = r.str();
-    g.unit = r.str();
-    g.statistic = r.str();
-    g.configuration = r.str();
-    g.seaState = r.str();
-    g.speeds = r.doubles();
-    g.headings = r.doubles();
-    g.values = r.matrix();
-    g.limit = r.f64();
-    r.expectEnd();
-    return g;
 }
 
 } // namespace davit::store

@@ -36,9 +36,17 @@
 namespace davit::store {
 
 class Database;
+struct Migration;
 
-/// Current schema version of the cache file (see cacheMigrations() in cache.cpp).
-inline constexpr int kCacheSchemaVersion = 1;
+/// Current schema version of the cache file (see cacheMigrations()).
+///   1: hydro_run, hydro_frequency, result_blob;
+///   2: result_blob.seconds (compute time of the entry) and an index on result_blob.kind.
+/// An older file is migrated in place at open (rows kept); a newer one is refused untouched.
+inline constexpr int kCacheSchemaVersion = 2;
+
+/// The schema steps, from an empty file (0) to kCacheSchemaVersion (tests build old files with
+/// a prefix of this list).
+const std::vector<Migration>& cacheMigrations();
 
 struct CacheOptions {
     std::chrono::milliseconds busyTimeout{10000};
@@ -66,6 +74,7 @@ struct BlobEntry {
     Bytes data;
     std::string meta;
     std::int64_t created = 0, lastUsed = 0;
+    double seconds = 0.0; ///< what computing the entry took (0: unknown)
 };
 
 struct BlobKindStats {
@@ -148,8 +157,9 @@ public:
 
     // ---- generic result blobs (motion results, polar grids, ...) ----
     /// Stores (or replaces) one blob in its own transaction. kind: e.g. "motion", "polar".
+    /// seconds: what computing the result took (reported when it is reused; 0: unknown).
     void storeBlob(std::string_view kind, std::string_view key, const Bytes& data,
-                   std::string_view meta = {});
+                   std::string_view meta = {}, double seconds = 0.0);
     /// The blob, refreshing its last-used time; nullopt when absent.
     std::optional<BlobEntry> loadBlob(std::string_view kind, std::string_view key);
     bool removeBlob(std::string_view kind, std::string_view key);
@@ -182,11 +192,10 @@ private:
 std::filesystem::path resolveCachePath(const std::optional<std::string>& cacheOption);
 
 /// Blob kinds used by Davit (a blob's kind is free text; these are the conventional ones).
+/// motion: MotionCells of one configuration (encodeMotionCells); statistics: LarStatistics
+/// (encodeLarStatistics); polar: the polar grids of a run (encodePolarGrids).
 inline constexpr std::string_view kBlobMotion = "motion";
+inline constexpr std::string_view kBlobStatistics = "statistics";
 inline constexpr std::string_view kBlobPolar = "polar";
-
-/// Serialisation of a PolarGrid for storeBlob(kBlobPolar, ...).
-Bytes encodePolarGrid(const PolarGrid& grid);
-PolarGrid decodePolarGrid(const Bytes& bytes, const std::string& what);
 
 } // namespace davit::store

@@ -15,6 +15,14 @@ constexpr std::string_view kFrequencyMagic = "DHF1";
 constexpr std::uint16_t kFrequencyVersion = 2;
 constexpr std::string_view kRunMagic = "DHR1";
 constexpr std::uint16_t kRunVersion = 2;
+constexpr std::string_view kMotionMagic = "DMC1";
+constexpr std::uint16_t kMotionVersion = 1;
+constexpr std::string_view kStatisticsMagic = "DLS1";
+constexpr std::uint16_t kStatisticsVersion = 1;
+constexpr std::string_view kPolarMagic = "DPG1";
+constexpr std::uint16_t kPolarVersion = 1;
+constexpr std::string_view kPolarSetMagic = "DPS1";
+constexpr std::uint16_t kPolarSetVersion = 1;
 // A matrix dimension above this is not a Davit result (guards allocation on a damaged blob).
 constexpr std::uint32_t kMaxDimension = 1u << 24;
 } // namespace
@@ -85,6 +93,19 @@ void ByteWriter::doubles(const std::vector<double>& v)
     u64(v.size());
     for (const double d : v)
         f64(d);
+}
+
+void ByteWriter::strings(const std::vector<std::string>& v)
+{
+    u64(v.size());
+    for (const auto& s : v)
+        str(s);
+}
+
+void ByteWriter::header(std::string_view magic, std::uint16_t version)
+{
+    raw(magic.data(), magic.size());
+    u16(version);
 }
 
 // ---- ByteReader -----------------------------------------------------------------------------
@@ -188,14 +209,29 @@ Eigen::MatrixXcd ByteReader::complexMatrix()
     return m;
 }
 
-std::vector<double> ByteReader::doubles()
+std::uint64_t ByteReader::count(std::size_t minBytesEach)
 {
     const std::uint64_t n = u64();
-    if (n > (m_size - m_pos) / 8)
-        need(m_size + 1);
-    std::vector<double> v(static_cast<std::size_t>(n));
+    if (minBytesEach > 0 && n > (m_size - m_pos) / minBytesEach)
+        throw InputError("the cache entry " + m_what + " is damaged", std::to_string(n) + " items",
+                         "a count that fits the entry",
+                         "run 'davit-cli db check', then 'davit-cli db clear' if it fails");
+    return n;
+}
+
+std::vector<double> ByteReader::doubles()
+{
+    std::vector<double> v(static_cast<std::size_t>(count(8)));
     for (auto& d : v)
         d = f64();
+    return v;
+}
+
+std::vector<std::string> ByteReader::strings()
+{
+    std::vector<std::string> v(static_cast<std::size_t>(count(8)));
+    for (auto& s : v)
+        s = str();
     return v;
 }
 
@@ -227,8 +263,7 @@ void ByteReader::expectEnd()
 Bytes encodeHydroFrequency(const HydroFrequencyResult& r)
 {
     ByteWriter w;
-    w.raw(kFrequencyMagic.data(), kFrequencyMagic.size());
-    w.u16(kFrequencyVersion);
+    w.header(kFrequencyMagic, kFrequencyVersion);
     w.f64(r.omega);
     w.u8(r.ok ? 1 : 0);
     w.str(r.failure);
@@ -265,8 +300,7 @@ HydroFrequencyResult decodeHydroFrequency(const Bytes& bytes, const std::string&
 Bytes encodeHydroRunData(const HydroDatabase& db)
 {
     ByteWriter w;
-    w.raw(kRunMagic.data(), kRunMagic.size());
-    w.u16(kRunVersion);
+    w.header(kRunMagic, kRunVersion);
     w.u32(static_cast<std::uint32_t>(db.bodies.size()));
     for (const auto& b : db.bodies) {
         w.str(b.name);
@@ -291,9 +325,7 @@ Bytes encodeHydroRunData(const HydroDatabase& db)
     w.f64(db.checks.dampingAsymmetry);
     w.f64(db.checks.dampingMinEigenRatio);
     w.f64(db.checks.haskindMaxRelError);
-    w.u64(db.checks.warnings.size());
-    for (const auto& s : db.checks.warnings)
-        w.str(s);
+    w.strings(db.checks.warnings);
     w.str(db.symmetry);
     w.u32(static_cast<std::uint32_t>(db.nUnknowns));
     const HydroTimings& t = db.timings;
@@ -325,10 +357,7 @@ void decodeHydroRunData(const Bytes& bytes, const std::string& what, HydroDataba
     db.g = r.f64();
     db.depth = r.f64();
     db.lids = r.u8() != 0;
-    const std::uint64_t nPoints = r.u64();
-    if (nPoints > bytes.size() / 24)
-        throw InputError("the cache entry " + what + " is damaged", std::to_string(nPoints),
-                         "a point count that fits the entry", "run 'davit-cli db clear'");
+    const std::uint64_t nPoints = r.count(24);
     db.fieldPoints.assign(static_cast<std::size_t>(nPoints), Eigen::Vector3d::Zero());
     for (auto& p : db.fieldPoints)
         for (int k = 0; k < 3; ++k)
@@ -339,13 +368,7 @@ void decodeHydroRunData(const Bytes& bytes, const std::string& what, HydroDataba
     db.checks.dampingAsymmetry = r.f64();
     db.checks.dampingMinEigenRatio = r.f64();
     db.checks.haskindMaxRelError = r.f64();
-    const std::uint64_t nWarnings = r.u64();
-    if (nWarnings > bytes.size() / 8)
-        throw InputError("the cache entry " + what + " is damaged", std::to_string(nWarnings),
-                         "a warning count that fits the entry", "run 'davit-cli db clear'");
-    db.checks.warnings.clear();
-    for (std::uint64_t i = 0; i < nWarnings; ++i)
-        db.checks.warnings.push_back(r.str());
+    db.checks.warnings = r.strings();
     db.symmetry = "none";
     db.nUnknowns = 0;
     db.timings = {};
@@ -359,6 +382,173 @@ void decodeHydroRunData(const Bytes& bytes, const std::string& what, HydroDataba
         t.nFrequencies = static_cast<int>(r.u32());
     }
     r.expectEnd();
+}
+
+// ---- motion results -------------------------------------------------------------------------
+
+Bytes encodeMotionCells(const MotionCells& m)
+{
+    DAVIT_REQUIRE(m.xi.size() == m.nCells() && m.elevation.size() == m.nCells() && m.nModes > 0,
+                  "motion results do not match their grid", std::to_string(m.xi.size()) + " cells",
+                  std::to_string(m.nCells()) + " cells", "fill one entry per cell");
+    ByteWriter w;
+    w.header(kMotionMagic, kMotionVersion);
+    w.doubles(m.speeds);
+    w.doubles(m.headings);
+    w.doubles(m.omegas);
+    w.u32(static_cast<std::uint32_t>(m.nModes));
+    // All cells as one 6N x nCells complex matrix, then η as an nCells x 1 matrix.
+    Eigen::MatrixXcd xi(m.nModes, static_cast<Eigen::Index>(m.nCells()));
+    for (std::size_t c = 0; c < m.nCells(); ++c) {
+        DAVIT_REQUIRE(m.xi[c].size() == m.nModes, "a motion vector has the wrong size",
+                      std::to_string(m.xi[c].size()), std::to_string(m.nModes),
+                      "one entry per mode");
+        xi.col(static_cast<Eigen::Index>(c)) = m.xi[c];
+    }
+    w.matrix(xi);
+    w.matrix(Eigen::MatrixXcd(Eigen::Map<const Eigen::VectorXcd>(
+        m.elevation.data(), static_cast<Eigen::Index>(m.elevation.size()))));
+    return w.take();
+}
+
+MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what)
+{
+    ByteReader r(bytes, what);
+    r.header(kMotionMagic, kMotionVersion);
+    MotionCells m;
+    m.speeds = r.doubles();
+    m.headings = r.doubles();
+    m.omegas = r.doubles();
+    m.nModes = static_cast<int>(r.u32());
+    const Eigen::MatrixXcd xi = r.complexMatrix();
+    const Eigen::MatrixXcd eta = r.complexMatrix();
+    r.expectEnd();
+    const auto n = static_cast<Eigen::Index>(m.nCells());
+    if (xi.rows() != m.nModes || xi.cols() != n || eta.rows() != n || eta.cols() != 1)
+        throw InputError("the cache entry " + what + " does not match its grid",
+                         std::to_string(xi.rows()) + " x " + std::to_string(xi.cols()),
+                         std::to_string(m.nModes) + " x " + std::to_string(n),
+                         "run 'davit-cli db clear' to drop damaged entries");
+    m.xi.resize(m.nCells());
+    m.elevation.resize(m.nCells());
+    for (Eigen::Index c = 0; c < n; ++c) {
+        m.xi[static_cast<std::size_t>(c)] = xi.col(c);
+        m.elevation[static_cast<std::size_t>(c)] = eta(c, 0);
+    }
+    return m;
+}
+
+// ---- statistics -----------------------------------------------------------------------------
+
+Bytes encodeLarStatistics(const LarStatistics& s)
+{
+    ByteWriter w;
+    w.header(kStatisticsMagic, kStatisticsVersion);
+    w.doubles(s.speeds);
+    w.doubles(s.headings);
+    w.str(s.seaState);
+    w.f64(s.waveEnergyCoverage);
+    w.u32(kConfigurationCount);
+    w.u32(kLarParameterCount);
+    for (int c = 0; c < kConfigurationCount; ++c)
+        for (int p = 0; p < kLarParameterCount; ++p) {
+            w.matrix(s.rms[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)]);
+            w.matrix(s.tz[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)]);
+        }
+    return w.take();
+}
+
+LarStatistics decodeLarStatistics(const Bytes& bytes, const std::string& what)
+{
+    ByteReader r(bytes, what);
+    r.header(kStatisticsMagic, kStatisticsVersion);
+    LarStatistics s;
+    s.speeds = r.doubles();
+    s.headings = r.doubles();
+    s.seaState = r.str();
+    s.waveEnergyCoverage = r.f64();
+    const std::uint32_t nc = r.u32(), np = r.u32();
+    if (nc != kConfigurationCount || np != kLarParameterCount)
+        throw InputError("the cache entry " + what + " has another set of parameters",
+                         std::to_string(nc) + " x " + std::to_string(np),
+                         std::to_string(kConfigurationCount) + " x " +
+                             std::to_string(kLarParameterCount),
+                         "it was written by another Davit version; it will be recomputed after "
+                         "'davit-cli db clear'");
+    for (int c = 0; c < kConfigurationCount; ++c)
+        for (int p = 0; p < kLarParameterCount; ++p) {
+            s.rms[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)] = r.matrix();
+            s.tz[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)] = r.matrix();
+        }
+    r.expectEnd();
+    return s;
+}
+
+// ---- polar grids ----------------------------------------------------------------------------
+
+namespace {
+void writeGrid(ByteWriter& w, const PolarGrid& g)
+{
+    for (const std::string* s :
+         {&g.parameter, &g.label, &g.unit, &g.statistic, &g.configuration, &g.seaState})
+        w.str(*s);
+    w.doubles(g.speeds);
+    w.doubles(g.headings);
+    w.matrix(g.values);
+    w.f64(g.limit);
+}
+
+PolarGrid readGrid(ByteReader& r)
+{
+    PolarGrid g;
+    for (std::string* s :
+         {&g.parameter, &g.label, &g.unit, &g.statistic, &g.configuration, &g.seaState})
+        *s = r.str();
+    g.speeds = r.doubles();
+    g.headings = r.doubles();
+    g.values = r.matrix();
+    g.limit = r.f64();
+    return g;
+}
+} // namespace
+
+Bytes encodePolarGrid(const PolarGrid& g)
+{
+    ByteWriter w;
+    w.header(kPolarMagic, kPolarVersion);
+    writeGrid(w, g);
+    return w.take();
+}
+
+PolarGrid decodePolarGrid(const Bytes& bytes, const std::string& what)
+{
+    ByteReader r(bytes, what);
+    r.header(kPolarMagic, kPolarVersion);
+    PolarGrid g = readGrid(r);
+    r.expectEnd();
+    return g;
+}
+
+Bytes encodePolarGrids(const std::vector<PolarGrid>& grids)
+{
+    ByteWriter w;
+    w.header(kPolarSetMagic, kPolarSetVersion);
+    w.u64(grids.size());
+    for (const PolarGrid& g : grids)
+        writeGrid(w, g);
+    return w.take();
+}
+
+std::vector<PolarGrid> decodePolarGrids(const Bytes& bytes, const std::string& what)
+{
+    ByteReader r(bytes, what);
+    r.header(kPolarSetMagic, kPolarSetVersion);
+    // A grid has at least six strings, two lists, a matrix shape and the limit: 80 bytes.
+    std::vector<PolarGrid> grids(static_cast<std::size_t>(r.count(80)));
+    for (PolarGrid& g : grids)
+        g = readGrid(r);
+    r.expectEnd();
+    return grids;
 }
 
 } // namespace davit::store

@@ -4,11 +4,17 @@
 // their shape (rows, cols as uint32) and are stored column-major; complex as (re, im) pairs.
 // Every blob starts with a 4-byte magic and a uint16 format version; a reader that meets a
 // truncated or foreign blob throws InputError instead of reading past the end.
+// Every cache blob format of Davit is here (one set of encoding helpers): hydro frequency rows
+// and run data (DHF1, DHR1), motion results (DMC1), stage-2 statistics (DLS1), polar grids
+// (DPG1) and sets of polar grids (DPS1).
 
 #include "hydro/hydro_result.h"
+#include "ops/lar_statistics.h"
+#include "ops/polar_grid.h"
 
 #include <Eigen/Core>
 
+#include <complex>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -30,6 +36,9 @@ public:
     void matrix(const Eigen::MatrixXd& m);
     void matrix(const Eigen::MatrixXcd& m);
     void doubles(const std::vector<double>& v);
+    void strings(const std::vector<std::string>& v);
+    /// The 4-byte magic and the uint16 format version that start every blob.
+    void header(std::string_view magic, std::uint16_t version);
 
     const Bytes& bytes() const { return m_bytes; }
     Bytes take() { return std::move(m_bytes); }
@@ -56,6 +65,10 @@ public:
     Eigen::MatrixXd matrix();
     Eigen::MatrixXcd complexMatrix();
     std::vector<double> doubles();
+    std::vector<std::string> strings();
+    /// A count of items of at least `minBytesEach` bytes each; throws when that many cannot fit
+    /// in the rest of the blob (guards allocation on a damaged blob).
+    std::uint64_t count(std::size_t minBytesEach);
     /// Checks that the blob starts with `magic` and a version <= maxVersion; returns the version.
     std::uint16_t header(std::string_view magic, std::uint16_t maxVersion);
     bool atEnd() const { return m_pos == m_size; }
@@ -78,5 +91,33 @@ HydroFrequencyResult decodeHydroFrequency(const Bytes& bytes, const std::string&
 Bytes encodeHydroRunData(const HydroDatabase& database);
 /// Fills every member of `database` except `frequencies`.
 void decodeHydroRunData(const Bytes& bytes, const std::string& what, HydroDatabase& database);
+
+/// Motion results of one configuration (a MotionSystem of N bodies) at every cell of a study
+/// grid: transfer functions per unit wave amplitude (m/m, rad/m; e^{iω_e t}, conventions.md).
+struct MotionCells {
+    std::vector<double> speeds;   ///< m/s
+    std::vector<double> headings; ///< rad
+    std::vector<double> omegas;   ///< wave frequencies, rad/s
+    int nModes = 0;               ///< 6N
+    /// Per cell, index (is * nh + ih) * nw + iw: the 6N motions and η at field point 0 (0 when
+    /// the configuration has no field point).
+    std::vector<Eigen::VectorXcd> xi;
+    std::vector<std::complex<double>> elevation;
+    std::size_t nCells() const { return speeds.size() * headings.size() * omegas.size(); }
+};
+Bytes encodeMotionCells(const MotionCells& cells);
+/// Throws InputError when the blob is damaged or its sizes do not match its grid.
+MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what);
+
+/// Stage-2 statistics (ops/lar_statistics.h): grids, sea state, coverage, RMS and Tz matrices.
+Bytes encodeLarStatistics(const LarStatistics& statistics);
+LarStatistics decodeLarStatistics(const Bytes& bytes, const std::string& what);
+
+/// One polar grid.
+Bytes encodePolarGrid(const PolarGrid& grid);
+PolarGrid decodePolarGrid(const Bytes& bytes, const std::string& what);
+/// A list of polar grids (the grids of a study run), in order.
+Bytes encodePolarGrids(const std::vector<PolarGrid>& grids);
+std::vector<PolarGrid> decodePolarGrids(const Bytes& bytes, const std::string& what);
 
 } // namespace davit::store

@@ -9,10 +9,13 @@
 #include "ops/limits.h"
 #include "store/cache.h"
 #include "store/content_hash.h"
+#include "store/serialize.h"
+#include "store/sqlite_db.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -264,9 +267,10 @@ HydroDatabase solveConfiguration(const std::string& label, const std::vector<Hyd
     prov.configuration = label;
     std::vector<HydroFrequencyResult> have;
     std::optional<HydroDatabase> stored;
+    // The key also names the motions derived from this solution (with or without a cache).
+    prov.key = store::panelSolutionKey(bodies, options, std::numeric_limits<double>::infinity(),
+                                       solverVersion());
     if (cache) {
-        prov.key = store::panelSolutionKey(bodies, options, std::numeric_limits<double>::infinity(),
-                                           solverVersion());
         cache->beginHydroRun(prov.key, label);
         stored = cache->loadHydroDatabase(prov.key);
         have = cache->loadHydroFrequencies(prov.key, options.omegas, 1e-9, false);
@@ -435,47 +439,226 @@ OperatorLimits limitsOf(const Study& s)
     return limits;
 }
 
-/// Motions -> transfer functions -> statistics -> grids (everything after the panel method).
-void motionsAndStatistics(StudyResults& r, Feedback& feedback)
+// ---- cached results after the panel method (issue 9) ------------------------------------------
+
+/// Version of the recipes below and of the code behind motions, statistics and grids: bump it
+/// when solveCells / the motion model / the statistics compute differently for the same inputs
+/// (a cached result of the old code would otherwise be reused).
+constexpr int kResultRecipeVersion = 1;
+
+/// Key of the motions of one configuration: its panel solution, what the equations of motion
+/// are made of (mass, restoring, external and coupling matrices; the vessel definitions for
+/// the damping models and appendages; hull file and named points left out, they enter through
+/// the panel key or not at all), the grids, and the sea spectrum when a body's roll damping is
+/// linearised for the sea.
+std::string motionKey(const std::string& panelKey, const MotionSystem& sys,
+                      const std::vector<const StudyVessel*>& vessels, const Study& st)
+{
+    store::HashBuilder h("motions/v1");
+    h.field("recipe").add(kResultRecipeVersion).field("davit").add(kVersion);
+    h.field("panel-solution").addKey(panelKey);
+    bool seaDependent = false;
+    for (const MotionBody& b : sys.bodies) {
+        h.field("body").add(b.name).add(b.mass).add(b.stiffness).add(b.externalStiffness);
+        h.add(b.externalDamping).add(b.length).add(b.rollVelocityAmplitude);
+        h.add(static_cast<bool>(b.viscousDamping));
+        seaDependent = seaDependent || static_cast<bool>(b.viscousDamping);
+    }
+    for (const StudyVessel* v : vessels) {
+        Vessel d = v->vessel;
+        d.hullFile.clear();
+        d.baseDir.clear();
+        d.points.clear();
+        d.targetRollPeriod.reset();
+        h.field("vessel").add(vesselToJson(d));
+    }
+    h.field("coupling").add(sys.couplingStiffness).add(sys.couplingDamping);
+    h.add(sys.speedCorrections);
+    h.field("speeds").add(st.speeds).field("headings").add(st.headings);
+    h.field("omegas").add(st.omegas).field("rho").add(st.rho).field("g").add(st.g);
+    if (seaDependent)
+        h.field("sea").add(st.sea.spectrum).add(st.sea.hs).add(st.sea.tp).add(st.sea.gamma);
+    return h.hex();
+}
+
+/// Key of the stage-2 statistics: the motions of the three configurations, the geometry of
+/// the launch-and-recovery parameters, g and the full sea state (incl. spreading and name,
+/// which titles the grids).
+std::string larStatisticsKey(const std::array<std::string, 3>& motionKeys, const StudySetup& s)
+{
+    store::HashBuilder h("lar-statistics/v1");
+    h.field("recipe").add(kResultRecipeVersion).field("davit").add(kVersion);
+    for (const auto& k : motionKeys)
+        h.field("motions").addKey(k);
+    h.field("crane_tip").add(s.craneTip).field("lifting_point").add(s.liftingPoint);
+    h.field("boat").add(s.boatPosition).add(s.boatYaw).field("g").add(s.study.g);
+    const SeaStateSpec& sea = s.study.sea;
+    h.field("sea").add(sea.name).add(sea.spectrum).add(sea.hs).add(sea.tp).add(sea.gamma);
+    h.add(sea.spreadingS);
+    return h.hex();
+}
+
+/// Key of the polar grids: the statistics, the statistic and the limits.
+std::string polarGridsKey(const std::string& statisticsKey, const Study& st)
+{
+    store::HashBuilder h("polar-grids/v1");
+    h.field("recipe").add(kResultRecipeVersion).field("davit").add(kVersion);
+    h.field("statistics").addKey(statisticsKey).field("statistic").add(st.statistic);
+    for (const auto& [name, value] : st.limits)
+        h.field("limit").add(name).add(value);
+    return h.hex();
+}
+
+/// The result of `key` from the cache when it is stored and decodes, else compute() (stored
+/// afterwards). A cache that cannot be written (busy beyond the timeout, full disk) costs the
+/// reuse next time, not this run: it is logged.
+template <typename T, typename Compute, typename Encode, typename Decode>
+T cachedResult(const std::string& stage, const std::string& key, std::string_view kind,
+               store::Cache* cache, StudyResults& r, Compute compute, Encode encode, Decode decode)
+{
+    const auto t0 = Clock::now();
+    ResultProvenance p;
+    p.stage = stage;
+    p.key = key;
+    if (cache) {
+        if (auto hit = cache->loadBlob(kind, key)) {
+            try {
+                T value = decode(hit->data, stage + " " + key.substr(0, 12));
+                p.source = "from cache";
+                p.storedSeconds = hit->seconds;
+                p.seconds = secondsSince(t0);
+                r.resultProvenance.push_back(p);
+                return value;
+            } catch (const InputError& e) {
+                logWarning(std::string(e.what()) + "; recomputing the " + stage);
+            }
+        }
+    }
+    T value = compute();
+    p.seconds = secondsSince(t0);
+    if (cache) {
+        try {
+            cache->storeBlob(kind, key, encode(value), stage, p.seconds);
+        } catch (const store::SqliteError& e) {
+            logWarning("the " + stage + " could not be stored in the cache: " + e.what());
+        }
+    }
+    r.resultProvenance.push_back(p);
+    return value;
+}
+
+CellMotions cachedCells(const std::string& label, const MotionSystem& sys, const std::string& key,
+                        store::Cache* cache, const Study& st, const SeaCondition& sea,
+                        Feedback& feedback, double from, double to, StudyResults& r)
+{
+    const auto encode = [&](const CellMotions& c) {
+        store::MotionCells m;
+        m.speeds = st.speeds;
+        m.headings = st.headings;
+        m.omegas = st.omegas;
+        m.nModes = sys.nModes();
+        m.xi = c.xi;
+        m.elevation = c.elevation;
+        return store::encodeMotionCells(m);
+    };
+    const auto decode = [&](const store::Bytes& bytes, const std::string& what) {
+        store::MotionCells m = store::decodeMotionCells(bytes, what);
+        if (m.speeds != st.speeds || m.headings != st.headings || m.omegas != st.omegas ||
+            m.nModes != sys.nModes())
+            throw InputError("the cached " + what + " are for another grid", {}, {},
+                             "they are recomputed");
+        return CellMotions{std::move(m.xi), std::move(m.elevation)};
+    };
+    CellMotions out = cachedResult<CellMotions>(
+        "motions " + label, key, store::kBlobMotion, cache, r,
+        [&] {
+            ++r.motionSolves;
+            return solveCells(sys, st, sea, feedback, from, to);
+        },
+        encode, decode);
+    feedback.progress(to);
+    return out;
+}
+
+/// Motions -> transfer functions -> statistics -> grids (everything after the panel method),
+/// each stage from the cache (or, for the motions, from the previous run in `r`) when its key
+/// is stored.
+void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedback)
 {
     const Study& st = r.setup.study;
     const SeaCondition sea = seaOf(st);
     auto t0 = Clock::now();
     feedback.stage("motions");
     Systems sys = makeSystems(r, r.warnings);
-    const CellMotions pair = solveCells(sys.pair, st, sea, feedback, 0.80, 0.90);
-    const CellMotions ship = solveCells(sys.ship, st, sea, feedback, 0.90, 0.94);
-    const CellMotions boat = solveCells(sys.boat, st, sea, feedback, 0.94, 0.98);
+    const std::array<std::string, 3> motionKeys = {
+        motionKey(r.provenance[0].key, sys.pair, {&r.setup.ship, &r.setup.boat}, st),
+        motionKey(r.provenance[1].key, sys.ship, {&r.setup.ship}, st),
+        motionKey(r.provenance[2].key, sys.boat, {&r.setup.boat}, st)};
+    // What-if with unchanged motions (limits, statistic, or a sea that no damping depends on):
+    // the stage-1 transfer functions of the previous run are still exact.
+    const bool keep = !r.transfer.speeds.empty() && r.resultProvenance.size() >= 3 &&
+                      r.resultProvenance[0].key == motionKeys[0] &&
+                      r.resultProvenance[1].key == motionKeys[1] &&
+                      r.resultProvenance[2].key == motionKeys[2];
+    std::vector<ResultProvenance> previous = std::move(r.resultProvenance);
+    r.resultProvenance.clear();
+    r.motionSolves = 0;
+    if (keep) {
+        for (int k = 0; k < 3; ++k) {
+            ResultProvenance p = previous[static_cast<std::size_t>(k)];
+            p.source = "kept";
+            p.seconds = 0.0;
+            r.resultProvenance.push_back(p);
+        }
+        r.secondsMotions = secondsSince(t0);
+        feedback.progress(0.98);
+    } else {
+        const CellMotions pair =
+            cachedCells("pair", sys.pair, motionKeys[0], cache, st, sea, feedback, 0.80, 0.90, r);
+        const CellMotions ship = cachedCells("ship alone", sys.ship, motionKeys[1], cache, st, sea,
+                                             feedback, 0.90, 0.94, r);
+        const CellMotions boat = cachedCells("boat alone", sys.boat, motionKeys[2], cache, st, sea,
+                                             feedback, 0.94, 0.98, r);
 
-    LarInput in;
-    in.speeds = st.speeds;
-    in.headings = st.headings;
-    in.omegas = st.omegas;
-    in.g = st.g;
-    in.geometry.shipReference = Eigen::Vector3d::Zero();
-    in.geometry.boatReference = r.setup.boatPosition;
-    in.geometry.boatYaw = r.setup.boatYaw;
-    in.geometry.craneTip = r.setup.craneTip;
-    in.geometry.liftingPoint = r.setup.liftingPoint;
-    in.allocate();
-    LarMotionSet& inter = in.set(Configuration::Interaction);
-    LarMotionSet& alone = in.set(Configuration::Alone);
-    for (std::size_t c = 0; c < in.nCells(); ++c) {
-        inter.ship[c] = block(pair.xi[c], 0);
-        inter.boat[c] = block(pair.xi[c], 1);
-        inter.surfaceElevationAtP[c] = pair.elevation[c];
-        alone.ship[c] = block(ship.xi[c], 0);
-        alone.boat[c] = block(boat.xi[c], 0);
-        alone.surfaceElevationAtP[c] = ship.elevation[c];
+        LarInput in;
+        in.speeds = st.speeds;
+        in.headings = st.headings;
+        in.omegas = st.omegas;
+        in.g = st.g;
+        in.geometry.shipReference = Eigen::Vector3d::Zero();
+        in.geometry.boatReference = r.setup.boatPosition;
+        in.geometry.boatYaw = r.setup.boatYaw;
+        in.geometry.craneTip = r.setup.craneTip;
+        in.geometry.liftingPoint = r.setup.liftingPoint;
+        in.allocate();
+        LarMotionSet& inter = in.set(Configuration::Interaction);
+        LarMotionSet& alone = in.set(Configuration::Alone);
+        for (std::size_t c = 0; c < in.nCells(); ++c) {
+            inter.ship[c] = block(pair.xi[c], 0);
+            inter.boat[c] = block(pair.xi[c], 1);
+            inter.surfaceElevationAtP[c] = pair.elevation[c];
+            alone.ship[c] = block(ship.xi[c], 0);
+            alone.boat[c] = block(boat.xi[c], 0);
+            alone.surfaceElevationAtP[c] = ship.elevation[c];
+        }
+        r.transfer = computeLarTransferFunctions(in);
+        r.secondsMotions = secondsSince(t0);
     }
-    r.transfer = computeLarTransferFunctions(in);
-    r.secondsMotions = secondsSince(t0);
 
     t0 = Clock::now();
     feedback.stage("statistics");
-    r.statistics = computeLarStatistics(r.transfer, sea);
-    const OperatorLimits limits = limitsOf(st);
-    r.grids = allLarPolarGrids(r.statistics, statisticOf(st), &limits);
+    const std::string statisticsKey = larStatisticsKey(motionKeys, r.setup);
+    r.statistics = cachedResult<LarStatistics>(
+        "statistics", statisticsKey, store::kBlobStatistics, cache, r,
+        [&] { return computeLarStatistics(r.transfer, sea); }, &store::encodeLarStatistics,
+        &store::decodeLarStatistics);
+    r.grids = cachedResult<std::vector<PolarGrid>>(
+        "polar grids", polarGridsKey(statisticsKey, st), store::kBlobPolar, cache, r,
+        [&] {
+            const OperatorLimits limits = limitsOf(st);
+            return allLarPolarGrids(r.statistics, statisticOf(st), &limits);
+        },
+        &store::encodePolarGrids, &store::decodePolarGrids);
     if (r.statistics.waveEnergyCoverage < 0.95)
         r.warnings.push_back("the wave-frequency grid covers only " +
                              std::to_string(100 * r.statistics.waveEnergyCoverage) +
@@ -503,6 +686,7 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
     feedback.stage("preparing vessels and meshes");
     r.setup = prepareStudy(study);
     r.warnings = r.setup.warnings;
+    r.cachePath = options.cachePath;
     std::optional<store::Cache> cache;
     if (!options.cachePath.empty())
         cache.emplace(store::Cache::open(options.cachePath));
@@ -538,7 +722,7 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
     for (const HydroDatabase* db : {&r.pair, &r.shipAlone, &r.boatAlone})
         for (const auto& w : db->checks.warnings)
             r.warnings.push_back(w);
-    motionsAndStatistics(r, feedback);
+    motionsAndStatistics(r, c, feedback);
     return r;
 }
 
@@ -557,7 +741,10 @@ void recomputeStatistics(StudyResults& r, const Study& study, Feedback& feedback
                          {}, {}, "run the whole study (runStudy)");
     r.setup.study = study;
     r.warnings = r.setup.warnings;
-    motionsAndStatistics(r, feedback);
+    std::optional<store::Cache> cache;
+    if (!r.cachePath.empty())
+        cache.emplace(store::Cache::open(r.cachePath));
+    motionsAndStatistics(r, cache ? &*cache : nullptr, feedback);
 }
 
 DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,

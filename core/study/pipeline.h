@@ -11,6 +11,17 @@
 //     reused from the cache when their frequency range covers the new encounter frequencies;
 //   placement, vessels, hulls, ρ, g, lids       -> new panel solutions (cache key changes).
 // Progress and cancellation through Feedback; every stage reports its provenance.
+//
+// With a cache (PipelineOptions::cachePath) every result is content-addressed (issue 9):
+//   panel solutions  store::panelSolutionKey (frequency rows, store/cache.h);
+//   motions          per configuration: panel key + mass, stiffness, external and coupling
+//                    matrices, the vessel definitions (mass properties, damping model,
+//                    appendages), speeds, headings, wave frequencies, ρ, g, and the sea spectrum
+//                    when a body has amplitude-dependent (linearised) roll damping;
+//   statistics       the three motion keys + P, Q, boat placement, g, the full sea state;
+//   polar grids      statistics key + statistic + limits.
+// So a rerun of the same study loads everything; a limits or statistic change recomputes only
+// the grids; a sea change reuses the motions of bodies whose damping does not depend on it.
 
 #include "base/feedback.h"
 #include "hydro/bem/solver.h"
@@ -74,10 +85,20 @@ struct PipelineOptions {
 
 struct HydroProvenance {
     std::string configuration; ///< "pair", "ship alone", "boat alone"
-    std::string key;           ///< content key (empty without cache)
+    std::string key;           ///< content key (store::panelSolutionKey)
     int fromCache = 0;         ///< frequencies reused
     int computed = 0;          ///< frequencies solved now
     double seconds = 0.0;
+};
+
+/// Where a result after the panel method came from (issue 9).
+struct ResultProvenance {
+    /// "motions pair", "motions ship alone", "motions boat alone", "statistics", "polar grids"
+    std::string stage;
+    std::string key;                 ///< content key of the result
+    std::string source = "computed"; ///< "computed", "from cache", "kept" (previous run, memory)
+    double seconds = 0.0;            ///< spent on it in this run (computing or loading)
+    double storedSeconds = 0.0;      ///< from cache: what computing it took when it was stored
 };
 
 struct StudyResults {
@@ -90,6 +111,10 @@ struct StudyResults {
     std::vector<std::string> warnings;
     double secondsHydro = 0.0, secondsMotions = 0.0, secondsStatistics = 0.0;
     int solverCalls = 0; ///< panel-method frequencies solved in this run (0: all from cache)
+    /// Motions, statistics and polar grids: source per stage (in that order).
+    std::vector<ResultProvenance> resultProvenance;
+    int motionSolves = 0;            ///< configurations whose motions were solved now (0..3)
+    std::filesystem::path cachePath; ///< cache used by runStudy (recomputeStatistics too)
 
     /// The grid of a parameter and configuration; throws InputError when absent.
     const PolarGrid& grid(const std::string& parameter, const std::string& configuration) const;
@@ -100,7 +125,9 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
 
 /// What-if: the sea state, spreading, statistic or limits of `study` changed (the rest must be
 /// the same as in `results.setup.study`, else InputError): recomputes motions (roll damping is
-/// sea-dependent) and statistics from the kept panel solutions. No panel solve.
+/// sea-dependent) and statistics from the kept panel solutions. No panel solve. Motions whose
+/// key is unchanged (e.g. only the limits or the statistic changed) are kept from `results`,
+/// other results come from the cache of results.cachePath when stored there.
 void recomputeStatistics(StudyResults& results, const Study& study, Feedback& feedback);
 
 /// Ranges of the hydrodynamic database (issue 9; the reference design's defaults for ships of

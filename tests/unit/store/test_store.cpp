@@ -469,8 +469,121 @@ private slots:
         QVERIFY(sameBits(back.values, g.values));
         QCOMPARE(back.limit, 1.5);
     }
+    void resultBlobsRoundTrip()
+    {
+        // Motion results, statistics and grid sets come back bit-identical (identity).
+        MotionCells m;
+        m.speeds = {0.0, 2.5};
+        m.headings = {0.0, kPi / 2, kPi};
+        m.omegas = {0.5, 1.0};
+        m.nModes = 12;
+        for (std::size_t c = 0; c < m.nCells(); ++c) {
+            m.xi.push_back(Eigen::VectorXcd::Random(12));
+            m.elevation.emplace_back(0.1 * double(c), -0.5);
+        }
+        m.xi[3](4) = std::numeric_limits<double>::quiet_NaN();
+        const Bytes bytes = encodeMotionCells(m);
+        const MotionCells back = decodeMotionCells(bytes, "test");
+        QCOMPARE(back.speeds, m.speeds);
+        QCOMPARE(back.headings, m.headings);
+        QCOMPARE(back.omegas, m.omegas);
+        QCOMPARE(back.nModes, 12);
+        QCOMPARE(back.xi.size(), m.xi.size());
+        for (std::size_t c = 0; c < m.nCells(); ++c) {
+            QVERIFY(sameBits(Eigen::MatrixXcd(back.xi[c]), Eigen::MatrixXcd(m.xi[c])));
+            QCOMPARE(back.elevation[c], m.elevation[c]);
+        }
+        for (std::size_t cut : {std::size_t(0), std::size_t(5), bytes.size() / 2, bytes.size() - 1})
+            QVERIFY_THROWS_EXCEPTION(
+                InputError,
+                decodeMotionCells(Bytes(bytes.begin(), bytes.begin() + cut), "truncated"));
+        m.xi.pop_back(); // one cell short of the grid
+        QVERIFY_THROWS_EXCEPTION(InputError, encodeMotionCells(m));
+
+        LarStatistics st;
+        st.speeds = {0.0, 1.0};
+        st.headings = {0.0, kPi};
+        st.seaState = "test sea";
+        st.waveEnergyCoverage = 0.97;
+        for (auto& conf : st.rms)
+            for (auto& mat : conf)
+                mat = Eigen::MatrixXd::Random(2, 2);
+        for (auto& conf : st.tz)
+            for (auto& mat : conf)
+                mat = Eigen::MatrixXd::Random(2, 2);
+        const LarStatistics sb = decodeLarStatistics(encodeLarStatistics(st), "test");
+        QCOMPARE(sb.seaState, st.seaState);
+        QCOMPARE(sb.waveEnergyCoverage, 0.97);
+        QCOMPARE(sb.speeds, st.speeds);
+        for (std::size_t c = 0; c < st.rms.size(); ++c)
+            for (std::size_t p = 0; p < st.rms[c].size(); ++p) {
+                QVERIFY(sameBits(sb.rms[c][p], st.rms[c][p]));
+                QVERIFY(sameBits(sb.tz[c][p], st.tz[c][p]));
+            }
+
+        std::vector<PolarGrid> grids(3);
+        for (std::size_t k = 0; k < grids.size(); ++k) {
+            grids[k].parameter = "p" + std::to_string(k);
+            grids[k].configuration = k == 2 ? "difference" : "alone";
+            grids[k].speeds = {0.0, 1.0};
+            grids[k].headings = {0.0};
+            grids[k].values = Eigen::MatrixXd::Random(2, 1);
+            grids[k].limit = double(k);
+        }
+        const Bytes gb = encodePolarGrids(grids);
+        const auto gback = decodePolarGrids(gb, "test");
+        QCOMPARE(gback.size(), grids.size());
+        for (std::size_t k = 0; k < grids.size(); ++k) {
+            QCOMPARE(gback[k].parameter, grids[k].parameter);
+            QCOMPARE(gback[k].configuration, grids[k].configuration);
+            QVERIFY(sameBits(gback[k].values, grids[k].values));
+            QCOMPARE(gback[k].limit, grids[k].limit);
+        }
+        // Blobs of one kind are not read as another (magic checked).
+        QVERIFY_THROWS_EXCEPTION(InputError, decodePolarGrid(gb, "wrong kind"));
+        QVERIFY_THROWS_EXCEPTION(InputError, decodeLarStatistics(bytes, "wrong kind"));
+    }
 
     // ---- cache ----
+    void migratesVersion1Cache()
+    {
+        // A cache written by Davit 0.1.0 (schema 1, built here with the first migration step):
+        // opening it migrates to the current version in place and keeps every row.
+        TempDir dir;
+        const fs::path file = dir.path / "old.sqlite";
+        const std::string key = HashBuilder("test").add(7).hex();
+        const auto run = storetest::syntheticRun(1, 2, 2);
+        {
+            Database db = Database::open(file);
+            const std::vector<Migration> v1(cacheMigrations().begin(),
+                                            cacheMigrations().begin() + 1);
+            QCOMPARE(migrate(db, v1), 1);
+            QCOMPARE(schemaVersion(db), 1);
+            Statement r(db, "INSERT INTO hydro_run (key, created, last_used, complete) "
+                            "VALUES (?1, 100, 100, 1)");
+            r.bind(1, key).exec();
+            Statement f(db, "INSERT INTO hydro_frequency VALUES (?1, 0.5, 1, ?2, 100)");
+            f.bind(1, key)
+                .bindBlob(2, encodeHydroFrequency(storetest::syntheticFrequency(run, 0.5)))
+                .exec();
+            Statement b(db, "INSERT INTO result_blob VALUES ('polar', 'p1', x'0102', 'old', 100, "
+                            "100)");
+            b.exec();
+        }
+        auto cache = Cache::open(file);
+        QCOMPARE(cache.info().schemaVersion, kCacheSchemaVersion);
+        QCOMPARE(kCacheSchemaVersion, 2);
+        QVERIFY(cache.check().ok());
+        QVERIFY(cache.hydroRun(key)->complete);
+        QCOMPARE(cache.loadHydroFrequencies(key, {0.5}).size(), std::size_t(1));
+        const auto old = cache.loadBlob(kBlobPolar, "p1");
+        QVERIFY(old);
+        QCOMPARE(old->data, Bytes({1, 2}));
+        QCOMPARE(old->meta, std::string("old"));
+        QCOMPARE(old->seconds, 0.0); // unknown for rows of version 1
+        cache.storeBlob(kBlobMotion, "m1", Bytes(3, 1), "new", 4.25);
+        QCOMPARE(cache.loadBlob(kBlobMotion, "m1")->seconds, 4.25);
+    }
     void openCreatesFoldersAndSchema()
     {
         TempDir dir;

@@ -1,0 +1,259 @@
+// The study pipeline's results cache (issue 9): motions, statistics and polar grids are stored
+// by content key, so a rerun computes nothing, a limits-only change recomputes only the grids,
+// and a mass change recomputes the motions of the configurations with that vessel but no panel
+// solution. A small box pair (a few hundred panels) keeps the test fast; every comparison is an
+// identity (a cached result must be bit-identical to the computed one), so no tolerances.
+#include "base/error.h"
+#include "base/feedback.h"
+#include "mesh/generators.h"
+#include "mesh/mesh_io.h"
+#include "store/cache.h"
+#include "study/pipeline.h"
+#include "study/study.h"
+
+#include <QtTest>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+using namespace davit;
+namespace fs = std::filesystem;
+
+namespace {
+
+void writeText(const fs::path& p, const std::string& text)
+{
+    std::ofstream(p) << text;
+}
+
+/// A box vessel: displacement ρ L B T, GM > 0 (BM = B²/12T), percent-critical roll damping.
+std::string boxVessel(const std::string& name, const std::string& hull, double mass, double draft,
+                      double cogZ, double rxx, double ryy, double lpp, double beam,
+                      const std::string& points)
+{
+    const auto n = [](double v) { return std::to_string(v); };
+    return R"({"format": "davit-vessel", "version": 1, "name": ")" + name + R"(", "hull": ")" +
+           hull + R"(", "draft": )" + n(draft) + R"(, "reference_point": [0, 0], "mass": )" +
+           n(mass) + R"(, "centre_of_gravity": [0, 0, )" + n(cogZ) +
+           R"(], "radii_of_gyration": [)" + n(rxx) + ", " + n(ryy) + ", " + n(ryy) +
+           R"(], "particulars": {"lpp": )" + n(lpp) + R"(, "beam": )" + n(beam) + R"(, "draft": )" +
+           n(draft) + R"(, "cb": 0.99, "cm": 0.99, "bilge_radius": 0.0}, "points": {)" + points +
+           R"(}, "roll_damping": {"model": "percent_critical", "percent_critical": 5.0,
+           "reference_roll_amplitude_deg": 5.0}})";
+}
+
+std::vector<double> flat(const PolarGrid& g)
+{
+    return {g.values.data(), g.values.data() + g.values.size()};
+}
+
+const ResultProvenance& stage(const StudyResults& r, const std::string& name)
+{
+    for (const auto& p : r.resultProvenance)
+        if (p.stage == name)
+            return p;
+    throw InputError("no provenance for stage", name, {}, {});
+}
+
+} // namespace
+
+class TestPipelineCache : public QObject {
+    Q_OBJECT
+
+    fs::path m_dir;
+    Study m_study;
+    StudyResults m_first; ///< the first run, into m_dir/base.sqlite
+
+    /// A copy of the cache filled by the first run (one set of panel solves for all tests).
+    fs::path cacheCopy(const std::string& name) const
+    {
+        const fs::path to = m_dir / (name + ".sqlite");
+        fs::copy_file(m_dir / "base.sqlite", to, fs::copy_options::overwrite_existing);
+        if (fs::exists(m_dir / "base.sqlite-wal"))
+            fs::copy_file(m_dir / "base.sqlite-wal", m_dir / (name + ".sqlite-wal"),
+                          fs::copy_options::overwrite_existing);
+        return to;
+    }
+
+    StudyResults run(const Study& s, const fs::path& cache)
+    {
+        PipelineOptions o;
+        o.cachePath = cache;
+        Feedback fb;
+        return runStudy(s, o, fb);
+    }
+
+    static void compareGrids(const StudyResults& a, const StudyResults& b)
+    {
+        QCOMPARE(a.grids.size(), b.grids.size());
+        for (std::size_t k = 0; k < a.grids.size(); ++k) {
+            QCOMPARE(a.grids[k].parameter, b.grids[k].parameter);
+            QCOMPARE(a.grids[k].configuration, b.grids[k].configuration);
+            QCOMPARE(flat(a.grids[k]), flat(b.grids[k])); // bit-identical (identity)
+        }
+    }
+
+private slots:
+    void initTestCase()
+    {
+        m_dir = fs::temp_directory_path() / ("davit_pipeline_cache_" + std::to_string(::getpid()));
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir);
+        // Ship 20 x 4 x 1.5 m (123 t), boat 5 x 2 x 0.5 m (5.1 t): displacement = mass.
+        writeGdf(makeBox(20.0, 4.0, 1.5, 1.0, 120), m_dir / "ship.gdf");
+        writeGdf(makeBox(5.0, 2.0, 0.5, 0.5, 50), m_dir / "boat.gdf");
+        writeText(m_dir / "ship.json",
+                  boxVessel("ship", "ship.gdf", 1025.0 * 20 * 4 * 1.5, 1.5, -0.2, 1.6, 5.0, 20.0,
+                            4.0, R"("crane_tip": [0, -2.5, 6])"));
+        writeText(m_dir / "boat.json",
+                  boxVessel("boat", "boat.gdf", 1025.0 * 5 * 2 * 0.5, 0.5, 0.0, 0.8, 1.3, 5.0, 2.0,
+                            R"("lifting_point": [0, 0, 1])"));
+        writeText(m_dir / "study.davit", R"({"format": "davit-study", "version": 1,
+            "name": "cache test", "ship": "ship.json", "boat": "boat.json",
+            "placement": {"side": "starboard", "gap_m": 1.0},
+            "sea": {"name": "test sea", "spectrum": "jonswap", "hs_m": 1.0, "tp_s": 7.0,
+                    "gamma": 3.3, "spreading_s": 0},
+            "speeds_kn": [0, 5], "headings_deg": {"from": 0, "to": 315, "step": 45},
+            "omega_rad_s": {"from": 0.4, "to": 1.6, "step": 0.2},
+            "hydro": {"lids": true, "omega_e_max_rad_s": 2.0, "omega_e_step_rad_s": 0.25}})");
+        m_study = readStudy(m_dir / "study.davit");
+        m_first = run(m_study, m_dir / "base.sqlite");
+    }
+
+    void cleanupTestCase() { fs::remove_all(m_dir); }
+
+    void rerunComputesNothing()
+    {
+        const fs::path cache = cacheCopy("rerun");
+        const StudyResults& first = m_first;
+        QVERIFY(first.solverCalls > 0);
+        QCOMPARE(first.motionSolves, 3);
+        QCOMPARE(first.resultProvenance.size(), std::size_t(5));
+        for (const auto& p : first.resultProvenance)
+            QCOMPARE(p.source, std::string("computed"));
+
+        const StudyResults second = run(m_study, cache);
+        QCOMPARE(second.solverCalls, 0);
+        QCOMPARE(second.motionSolves, 0);
+        for (const auto& p : second.resultProvenance) {
+            QCOMPARE(p.source, std::string("from cache"));
+            QVERIFY(p.storedSeconds > 0.0);
+        }
+        for (std::size_t k = 0; k < 5; ++k)
+            QCOMPARE(second.resultProvenance[k].key, first.resultProvenance[k].key);
+        compareGrids(first, second);
+        QCOMPARE(second.statistics.seaState, first.statistics.seaState);
+        QCOMPARE(second.statistics.rms[1][0], first.statistics.rms[1][0]);
+        // Stage 1 is rebuilt from the cached motions: identical to the computed one.
+        QCOMPARE(second.transfer.speeds, first.transfer.speeds);
+
+        store::Cache c = store::Cache::open(cache);
+        const auto info = c.info();
+        std::map<std::string, std::int64_t> counts;
+        for (const auto& b : info.blobs)
+            counts[b.kind] = b.count;
+        QCOMPARE(counts["motion"], std::int64_t(3));
+        QCOMPARE(counts["statistics"], std::int64_t(1));
+        QCOMPARE(counts["polar"], std::int64_t(1));
+        QVERIFY(c.check().ok());
+    }
+
+    void limitsOnlyReusesMotionsAndStatistics()
+    {
+        const fs::path cache = cacheCopy("limits");
+        const StudyResults& first = m_first;
+        Study s = m_study;
+        s.limits["crane_tip_vertical_acceleration"] = 0.5;
+        const StudyResults second = run(s, cache);
+        QCOMPARE(second.solverCalls, 0);
+        QCOMPARE(second.motionSolves, 0);
+        for (const char* m : {"motions pair", "motions ship alone", "motions boat alone"})
+            QCOMPARE(stage(second, m).source, std::string("from cache"));
+        QCOMPARE(stage(second, "statistics").source, std::string("from cache"));
+        QCOMPARE(stage(second, "polar grids").source, std::string("computed"));
+        compareGrids(first, second); // the values do not depend on the limits
+        QCOMPARE(second.grid("crane_tip_vertical_acceleration", "alone").limit, 0.5);
+
+        // The same what-if in memory (the GUI's path): motions kept, no motion solve.
+        StudyResults r = first;
+        r.cachePath = cache; // where the limits run stored its grids
+        Feedback fb;
+        recomputeStatistics(r, s, fb);
+        QCOMPARE(r.motionSolves, 0);
+        QCOMPARE(stage(r, "motions pair").source, std::string("kept"));
+        QCOMPARE(stage(r, "polar grids").source, std::string("from cache"));
+        compareGrids(r, second);
+        // Statistic significant -> RMS: grids differ by exactly the factor 2 (significant =
+        // 2 RMS, lar_statistics.h), statistics and motions reused.
+        s.statistic = "rms";
+        recomputeStatistics(r, s, fb);
+        QCOMPARE(r.motionSolves, 0);
+        QCOMPARE(stage(r, "statistics").source, std::string("from cache"));
+        const auto a = flat(first.grid("ship_roll", "interaction"));
+        const auto b = flat(r.grid("ship_roll", "interaction"));
+        for (std::size_t k = 0; k < a.size(); ++k)
+            QCOMPARE(b[k] * 2.0, a[k]);
+    }
+
+    void massChangeRecomputesMotionsOnly()
+    {
+        const fs::path cache = cacheCopy("mass");
+        const StudyResults& first = m_first;
+        // The same ship 2 % heavier at the same draft (the hull mesh, hence the panel key, is
+        // unchanged): motions of the pair and the ship alone change, the boat's do not.
+        std::ifstream in(m_dir / "ship.json");
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        const std::string mass = "\"mass\": " + std::to_string(1025.0 * 20 * 4 * 1.5);
+        QVERIFY(text.find(mass) != std::string::npos);
+        text.replace(text.find(mass), mass.size(),
+                     "\"mass\": " + std::to_string(1.02 * 1025.0 * 20 * 4 * 1.5));
+        writeText(m_dir / "ship_heavy.json", text);
+        Study s = m_study;
+        s.ship = m_dir / "ship_heavy.json";
+        const StudyResults second = run(s, cache);
+        QCOMPARE(second.solverCalls, 0);
+        QCOMPARE(second.motionSolves, 2);
+        QCOMPARE(stage(second, "motions pair").source, std::string("computed"));
+        QCOMPARE(stage(second, "motions ship alone").source, std::string("computed"));
+        QCOMPARE(stage(second, "motions boat alone").source, std::string("from cache"));
+        QCOMPARE(stage(second, "statistics").source, std::string("computed"));
+        QVERIFY(flat(second.grid("ship_roll", "alone")) != flat(first.grid("ship_roll", "alone")));
+        QCOMPARE(flat(second.grid("boat_roll", "alone")), flat(first.grid("boat_roll", "alone")));
+    }
+
+    void seaChangeRecomputesStatistics()
+    {
+        const fs::path cache = cacheCopy("sea");
+        const StudyResults& first = m_first;
+        Study s = m_study;
+        s.sea.hs = 2.0;
+        const StudyResults second = run(s, cache);
+        QCOMPARE(second.solverCalls, 0);
+        QCOMPARE(stage(second, "statistics").source, std::string("computed"));
+        QCOMPARE(stage(second, "polar grids").source, std::string("computed"));
+        // Back to the first sea: everything from the cache again, identical grids.
+        const StudyResults third = run(m_study, cache);
+        QCOMPARE(third.motionSolves, 0);
+        QCOMPARE(stage(third, "polar grids").source, std::string("from cache"));
+        compareGrids(first, third);
+    }
+
+    void damagedBlobIsRecomputed()
+    {
+        const fs::path cache = cacheCopy("damaged");
+        const StudyResults& first = m_first;
+        {
+            store::Cache c = store::Cache::open(cache);
+            c.storeBlob(store::kBlobMotion, first.resultProvenance[0].key, store::Bytes(7, 0xab));
+        }
+        const StudyResults second = run(m_study, cache);
+        QCOMPARE(second.motionSolves, 1);
+        QCOMPARE(stage(second, "motions pair").source, std::string("computed"));
+        compareGrids(first, second);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestPipelineCache)
+#include "test_pipeline_cache.moc"
