@@ -7,7 +7,10 @@
 // PartialPivLU. freq_cpu_s / freq_wall_s: user+system CPU time of the whole process (all threads,
 // getrusage) and wall time of the second frequency alone (between the first and second onFrequency
 // callbacks), robust to other load on the machine; wave_cpu_s: CPU time of the second
-// frequency's wave assembly alone.
+// frequency's wave assembly alone. Fourth argument 1: DAVIT_LU=double (double-precision LU
+// instead of the default mixed precision); lu_corr_max / lu_corr_mean / lu_fallbacks: refinement
+// corrections per solve and fallbacks to double (bem::denseLuStatistics).
+// BM_zgetrf (double LU), BM_mixedLu (single LU + refinement, 8 right-hand sides), with CPU time.
 #include "base/feedback.h"
 #include "hydro/bem/dense_lu.h"
 #include "hydro/bem/kernels.h"
@@ -21,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstdlib>
 #include <numbers>
 #include <string_view>
 #include <vector>
@@ -103,6 +107,12 @@ void BM_solveFrequency(benchmark::State& state)
     const bool symmetry = state.range(1) != 0;
     // Third argument 1: the straightforward reference assembly (before the far-pair sharing).
     bem::setReferenceAssembly(state.range(2) != 0);
+    const bool forceDouble = state.range(3) != 0;
+    if (forceDouble)
+        setenv("DAVIT_LU", "double", 1);
+    else
+        unsetenv("DAVIT_LU");
+    bem::resetDenseLuStatistics();
     const int nPolar = static_cast<int>(std::lround(std::sqrt(nPanels / 2.2)));
     int nAz = static_cast<int>(std::lround(double(nPanels) / nPolar / 4.0)) * 4;
     HydroBody body;
@@ -128,6 +138,13 @@ void BM_solveFrequency(benchmark::State& state)
         state.counters["wave_cpu_s"] = fb.waveEnd - fb.start;
     }
     bem::setReferenceAssembly(false);
+    unsetenv("DAVIT_LU");
+    const bem::DenseLuStatistics ls = bem::denseLuStatistics();
+    state.counters["lu_mixed"] = double(ls.mixedFactorisations);
+    state.counters["lu_fallbacks"] = double(ls.fallbacks);
+    state.counters["lu_corr_max"] = ls.maxCorrections;
+    state.counters["lu_corr_mean"] =
+        ls.solves > 0 ? double(ls.corrections) / double(ls.solves) : 0.0;
     const auto& t = db.timings;
     const double nF = t.nFrequencies;
     const int G =
@@ -152,16 +169,68 @@ void BM_zgetrf(benchmark::State& state)
     const int n = static_cast<int>(state.range(0));
     const Eigen::MatrixXcd a =
         Eigen::MatrixXcd::Random(n, n) + n * Eigen::MatrixXcd::Identity(n, n);
-    double secs = 0;
+    double secs = 0, cpu = 0;
     for (auto _ : state) {
         Eigen::MatrixXcd c = a;
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = processCpuSeconds();
         bem::DenseLu<std::complex<double>> lu;
+        lu.setPrecision(bem::LuPrecision::Double);
         lu.factorise(std::move(c));
         secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        cpu = processCpuSeconds() - c0;
         benchmark::DoNotOptimize(lu.reciprocalCondition());
     }
     state.counters["gflops"] = (8.0 / 3.0) * double(n) * n * n / secs * 1e-9;
+    state.counters["wall_s"] = secs;
+    state.counters["cpu_s"] = cpu;
+}
+
+/// Single-precision factorisation + refined solve of 8 right-hand sides (what the panel method
+/// does per symmetry class: 6 radiation + 2 headings). The matrix is R + c·I with R uniform
+/// random (entries in the unit square, spectrum in a disc of radius √(2n/3)) and
+/// c = (second argument / 100)·√(2n/3): a reciprocal condition of ~1e-3 at 120, close to the
+/// influence matrices' (Random + n·I is far better conditioned than they are).
+void BM_mixedLu(benchmark::State& state)
+{
+    const int n = static_cast<int>(state.range(0));
+    const double c = 0.01 * double(state.range(1)) * std::sqrt(2.0 * n / 3.0);
+    const Eigen::MatrixXcd a =
+        Eigen::MatrixXcd::Random(n, n) + c * Eigen::MatrixXcd::Identity(n, n);
+    const Eigen::MatrixXcd x0 = Eigen::MatrixXcd::Random(n, 8);
+    const Eigen::MatrixXcd b = a * x0;
+    double fwall = 0, fcpu = 0, swall = 0, scpu = 0, err = 0;
+    int corr = 0;
+    double rcond = 0;
+    bool mixed = false;
+    for (auto _ : state) {
+        Eigen::MatrixXcd c = a;
+        auto t0 = std::chrono::steady_clock::now();
+        double c0 = processCpuSeconds();
+        bem::DenseLu<std::complex<double>> lu;
+        lu.factorise(std::move(c));
+        fwall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        fcpu = processCpuSeconds() - c0;
+        Eigen::MatrixXcd x = b;
+        t0 = std::chrono::steady_clock::now();
+        c0 = processCpuSeconds();
+        lu.solve(x);
+        swall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        scpu = processCpuSeconds() - c0;
+        corr = lu.lastCorrections();
+        rcond = lu.reciprocalCondition();
+        mixed = lu.isMixed();
+        err = (x - x0).cwiseAbs().maxCoeff() / x0.cwiseAbs().maxCoeff();
+    }
+    state.counters["factor_wall_s"] = fwall;
+    state.counters["factor_cpu_s"] = fcpu;
+    state.counters["solve_wall_s"] = swall;
+    state.counters["solve_cpu_s"] = scpu;
+    state.counters["corrections"] = corr;
+    state.counters["mixed"] = mixed ? 1 : 0;
+    state.counters["rel_error"] = err;
+    state.counters["rcond"] = rcond;
+    state.counters["gflops_equiv"] = (8.0 / 3.0) * double(n) * n * n / (fwall + swall) * 1e-9;
 }
 
 void BM_eigenPartialPivLu(benchmark::State& state)
@@ -182,10 +251,14 @@ void BM_eigenPartialPivLu(benchmark::State& state)
 } // namespace
 
 BENCHMARK(BM_solveFrequency)
-    ->ArgsProduct({{500, 1000, 2000, 4000}, {0, 1}, {0, 1}})
+    ->ArgsProduct({{500, 1000, 2000, 4000}, {0, 1}, {0}, {0, 1}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK(BM_zgetrf)->Arg(1000)->Arg(2000)->Arg(4000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_mixedLu)
+    ->ArgsProduct({{1000, 2000, 4000}, {120}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 BENCHMARK(BM_eigenPartialPivLu)->Arg(1000)->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();
