@@ -33,7 +33,8 @@ namespace {
 const char* kUsage =
     "Usage: davit-cli hydro MESH [BODY OPTIONS] [MESH [BODY OPTIONS] ...] --omega LIST|a:b:n\n"
     "                        [--headings DEGLIST] [--no-lid] [--no-symmetry] [--no-limits]\n"
-    "                        [--rho R] [--g G] --out DIR [--quiet]\n"
+    "                        [--rho R] [--g G] [--gap-damping EPS [--gap-width W]\n"
+    "                        [--gap-panel-size H]] --out DIR [--quiet]\n"
     "\n"
     "Radiation and diffraction of one or more floating bodies at zero speed in deep water\n"
     "(panel method, e^{i omega t}, conventions of docs/conventions). Several bodies are solved\n"
@@ -64,6 +65,14 @@ const char* kUsage =
     "  --no-symmetry        do not exploit mirror symmetry\n"
     "  --no-limits          do not compute A(0) and A(inf)\n"
     "  --rho R --g G        water density (kg/m^3, default 1025) and gravity (m/s^2, 9.80665)\n"
+    "  --gap-damping EPS    damping lid on the free surface between the hulls (two or more\n"
+    "                       bodies): there dphi/dz = K(1 - i EPS) phi, which dissipates the\n"
+    "                       unrealistic gap resonance of potential flow; 0 = off (default),\n"
+    "                       typical 0.01..0.1, at most 1\n"
+    "  --gap-width W        largest local gap width (m) the damping lid covers (default: the\n"
+    "                       smaller waterplane's extent across the gap)\n"
+    "  --gap-panel-size H   damping-lid panel size (m; default: the smaller median waterline\n"
+    "                       edge of the pair)\n"
     "  --out DIR            output folder: added_mass.csv, damping.csv, excitation.csv,\n"
     "                       hydrostatics.csv, davit.1/.3/.hst (WAMIT, ULEN = 1), run.json\n"
     "\n"
@@ -321,6 +330,15 @@ int runHydro(cli::Args& args)
     options.computeLimits = !args.flag("--no-limits");
     options.rho = positive("--rho", args.number("--rho").value_or(kRhoDefault));
     options.g = positive("--g", args.number("--g").value_or(kGravityDefault));
+    options.gapDamping = args.number("--gap-damping").value_or(0.0);
+    DAVIT_REQUIRE(std::isfinite(options.gapDamping) && options.gapDamping >= 0 &&
+                      options.gapDamping <= 1,
+                  "--gap-damping is out of range", std::to_string(options.gapDamping), "0..1",
+                  "give a small value such as 0.05, or 0 for no damping lid");
+    if (const auto w = args.number("--gap-width"))
+        options.gapWidth = positive("--gap-width", *w);
+    if (const auto h = args.number("--gap-panel-size"))
+        options.gapPanelSize = positive("--gap-panel-size", *h);
     for (double w : options.omegas)
         DAVIT_REQUIRE(std::isfinite(w) && w > 0, "every --omega must be positive",
                       std::to_string(w) + " rad/s", "> 0 rad/s",
@@ -383,6 +401,12 @@ int runHydro(cli::Args& args)
                     {"solver_total", db.timings.total}};
     info.settings.emplace_back("symmetry_used", db.symmetry);
     info.settings.emplace_back("unknowns", std::to_string(db.nUnknowns));
+    if (options.gapDamping > 0) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.6g", db.gapDamping);
+        info.settings.emplace_back("gap_damping", buf);
+        info.settings.emplace_back("gap_lid_panels", std::to_string(db.nGapPanels));
+    }
     const std::filesystem::path out(*outText);
     writeHydroResults(out, db, hydrostatics, info);
     for (const auto& w : info.warnings)

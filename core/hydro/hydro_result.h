@@ -84,7 +84,11 @@ struct HydroDatabase {
     HydroChecks checks;
     /// Mirror planes the solver exploited: "none", "y = 0", "x = 0", "y = 0 and x = 0".
     std::string symmetry = "none";
-    int nUnknowns = 0; ///< hull + lid panels of all bodies (size of the unreduced system)
+    int nUnknowns = 0; ///< hull + lid (+ gap-lid) panels of all bodies (unreduced system size)
+    /// Gap damping lid actually used: ε of ∂φ/∂z = K(1 − iε)φ on the free-surface strip
+    /// between hulls (0 = none) and its number of panels (HydroOptions::gapDamping).
+    double gapDamping = 0.0;
+    int nGapPanels = 0;
     HydroTimings timings;
 
     int nBodies() const { return static_cast<int>(bodies.size()); }

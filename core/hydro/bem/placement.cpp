@@ -1,6 +1,7 @@
 #include "hydro/bem/placement.h"
 
 #include "base/error.h"
+#include "mesh/waterline.h"
 
 #include <Eigen/Geometry>
 
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 namespace davit::bem {
 
@@ -136,6 +138,235 @@ std::vector<std::string> checkPlacement(const std::vector<PlacedHull>& bodies)
         }
     }
     return warnings;
+}
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+struct Segment {
+    Vec2 a, b;
+};
+
+/// Waterline segments of a placed wet hull in the horizontal plane (closed contours wrap).
+std::vector<Segment> waterlineSegments(const PanelMesh& wet, std::vector<double>& edgeLengths)
+{
+    double extent = 1.0;
+    for (const auto& v : wet.vertices())
+        extent = std::max(extent, v.cwiseAbs().maxCoeff());
+    std::vector<Segment> segs;
+    for (const WaterlineContour& c : waterlineContours(wet, 1e-9 * extent)) {
+        const std::size_t n = c.points.size();
+        const std::size_t nSeg = c.closed ? n : (n > 0 ? n - 1 : 0);
+        for (std::size_t k = 0; k < nSeg; ++k) {
+            const Eigen::Vector3d& p = c.points[k];
+            const Eigen::Vector3d& q = c.points[(k + 1) % n];
+            segs.push_back({p.head<2>(), q.head<2>()});
+            edgeLengths.push_back((q - p).head<2>().norm());
+        }
+    }
+    return segs;
+}
+
+Vec2 closestOnSegment(const Segment& s, const Vec2& p)
+{
+    const Vec2 d = s.b - s.a;
+    const double l2 = d.squaredNorm();
+    const double u = l2 > 0 ? std::clamp((p - s.a).dot(d) / l2, 0.0, 1.0) : 0.0;
+    return s.a + u * d;
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0.0;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+/// Largest (wantMax) or smallest n where the station line t = const meets the segments
+/// (given in (t, n) coordinates); NaN when it meets none.
+double stationExtreme(const std::vector<Segment>& segs, double t, bool wantMax)
+{
+    double best = std::numeric_limits<double>::quiet_NaN();
+    auto take = [&](double n) {
+        if (std::isnan(best) || (wantMax ? n > best : n < best))
+            best = n;
+    };
+    for (const Segment& s : segs) {
+        const double t0 = s.a.x(), t1 = s.b.x();
+        if (t < std::min(t0, t1) || t > std::max(t0, t1))
+            continue;
+        if (t1 == t0) {
+            take(s.a.y());
+            take(s.b.y());
+        } else {
+            take(s.a.y() + (t - t0) * (s.b.y() - s.a.y()) / (t1 - t0));
+        }
+    }
+    return best;
+}
+
+} // namespace
+
+std::vector<GapLidPanel> gapLidPanels(const std::vector<PlacedHull>& bodies,
+                                      const GapLidOptions& options,
+                                      std::vector<std::string>& warnings)
+{
+    std::vector<GapLidPanel> out;
+    const int nB = static_cast<int>(bodies.size());
+    std::vector<std::vector<Segment>> segs(static_cast<std::size_t>(nB));
+    std::vector<double> medianEdge(static_cast<std::size_t>(nB));
+    for (int b = 0; b < nB; ++b) {
+        std::vector<double> lengths;
+        segs[static_cast<std::size_t>(b)] =
+            waterlineSegments(bodies[static_cast<std::size_t>(b)].wetHull, lengths);
+        medianEdge[static_cast<std::size_t>(b)] = median(lengths);
+    }
+    for (int ia = 0; ia < nB; ++ia)
+        for (int ib = ia + 1; ib < nB; ++ib) {
+            const auto& sa = segs[static_cast<std::size_t>(ia)];
+            const auto& sb = segs[static_cast<std::size_t>(ib)];
+            const std::string pair = "'" + bodies[static_cast<std::size_t>(ia)].name + "' and '" +
+                                     bodies[static_cast<std::size_t>(ib)].name + "'";
+            if (sa.empty() || sb.empty()) {
+                warnings.push_back("no gap damping lid between " + pair +
+                                   ": a body has no waterline");
+                continue;
+            }
+            // Nearest pair of waterline points (vertex of one against segments of the other).
+            double dMin = std::numeric_limits<double>::infinity();
+            Vec2 pa = Vec2::Zero(), pb = Vec2::Zero();
+            for (int pass = 0; pass < 2; ++pass) {
+                const auto& from = pass == 0 ? sa : sb;
+                const auto& to = pass == 0 ? sb : sa;
+                for (const Segment& s : from)
+                    for (const Segment& o : to) {
+                        const Vec2 q = closestOnSegment(o, s.a);
+                        const double d = (q - s.a).norm();
+                        if (d < dMin) {
+                            dMin = d;
+                            pa = pass == 0 ? s.a : q;
+                            pb = pass == 0 ? q : s.a;
+                        }
+                    }
+            }
+            if (!(dMin > 0)) {
+                warnings.push_back("no gap damping lid between " + pair +
+                                   ": their waterlines touch");
+                continue;
+            }
+            const Vec2 en = (pb - pa) / dMin;
+            const Vec2 et(en.y(), -en.x()); // (t, n, z) right-handed
+            auto toTn = [&](const Vec2& p) { return Vec2((p - pa).dot(et), (p - pa).dot(en)); };
+            std::vector<Segment> ta, tb;
+            double aLo = 1e300, aHi = -1e300, bLo = 1e300, bHi = -1e300;
+            double naLo = 1e300, naHi = -1e300, nbLo = 1e300, nbHi = -1e300;
+            for (const Segment& s : sa) {
+                ta.push_back({toTn(s.a), toTn(s.b)});
+                for (const Vec2& p : {ta.back().a, ta.back().b}) {
+                    aLo = std::min(aLo, p.x()), aHi = std::max(aHi, p.x());
+                    naLo = std::min(naLo, p.y()), naHi = std::max(naHi, p.y());
+                }
+            }
+            for (const Segment& s : sb) {
+                tb.push_back({toTn(s.a), toTn(s.b)});
+                for (const Vec2& p : {tb.back().a, tb.back().b}) {
+                    bLo = std::min(bLo, p.x()), bHi = std::max(bHi, p.x());
+                    nbLo = std::min(nbLo, p.y()), nbHi = std::max(nbHi, p.y());
+                }
+            }
+            const double t0 = std::max(aLo, bLo), t1 = std::min(aHi, bHi);
+            const double maxWidth =
+                options.maxWidth > 0 ? options.maxWidth : std::min(naHi - naLo, nbHi - nbLo);
+            const double h = options.panelSize > 0
+                                 ? options.panelSize
+                                 : std::min(medianEdge[static_cast<std::size_t>(ia)],
+                                            medianEdge[static_cast<std::size_t>(ib)]);
+            if (!(t1 > t0) || !(h > 0)) {
+                warnings.push_back("no gap damping lid between " + pair +
+                                   ": their waterlines do not face each other");
+                continue;
+            }
+            const double tolT = 1e-9 * std::max(1.0, t1 - t0);
+            auto nA = [&](double t) { return stationExtreme(ta, t, true); };
+            auto nBf = [&](double t) { return stationExtreme(tb, t, false); };
+            auto width = [&](double t) { return nBf(t) - nA(t); };
+            auto facing = [&](double t) {
+                const double w = width(t);
+                return std::isfinite(w) && w > 0 && w <= maxWidth * (1 + 1e-12);
+            };
+            // Breakpoints: facing vertices of both waterlines within [t0, t1].
+            std::vector<double> brk{t0, t1};
+            for (const Segment& s : ta)
+                if (s.a.x() > t0 && s.a.x() < t1 && std::abs(s.a.y() - nA(s.a.x())) < 1e-9 * h)
+                    brk.push_back(s.a.x());
+            for (const Segment& s : tb)
+                if (s.a.x() > t0 && s.a.x() < t1 && std::abs(s.a.y() - nBf(s.a.x())) < 1e-9 * h)
+                    brk.push_back(s.a.x());
+            std::sort(brk.begin(), brk.end());
+            std::vector<double> st;
+            for (double t : brk)
+                if (st.empty() || t - st.back() > tolT + 1e-6 * h)
+                    st.push_back(t);
+            // Where the width crosses maxWidth between breakpoints, add the crossing.
+            std::vector<double> st2;
+            for (std::size_t k = 0; k < st.size(); ++k) {
+                st2.push_back(st[k]);
+                if (k + 1 == st.size())
+                    break;
+                const double wl = width(st[k]), wr = width(st[k + 1]);
+                if (std::isfinite(wl) && std::isfinite(wr) && (wl - maxWidth) * (wr - maxWidth) < 0)
+                    st2.push_back(st[k] + (st[k + 1] - st[k]) * (maxWidth - wl) / (wr - wl));
+            }
+            // Runs of facing intervals, subdivided to <= h.
+            std::vector<std::vector<double>> runs;
+            std::vector<double> run;
+            for (std::size_t k = 0; k + 1 < st2.size(); ++k) {
+                const double l = st2[k], r = st2[k + 1];
+                if (r - l <= tolT)
+                    continue;
+                if (facing(l) && facing(r) && facing(0.5 * (l + r))) {
+                    const int m = std::max(1, static_cast<int>(std::ceil((r - l) / h - 1e-9)));
+                    if (run.empty())
+                        run.push_back(l);
+                    for (int i = 1; i <= m; ++i)
+                        run.push_back(i == m ? r : l + (r - l) * i / m);
+                } else if (!run.empty()) {
+                    runs.push_back(std::move(run));
+                    run.clear();
+                }
+            }
+            if (!run.empty())
+                runs.push_back(std::move(run));
+            if (runs.empty()) {
+                warnings.push_back("no gap damping lid between " + pair + ": their gap (" +
+                                   fmt(dMin) + " m) exceeds the width limit " + fmt(maxWidth) +
+                                   " m");
+                continue;
+            }
+            double wMax = 0.0;
+            for (const auto& r : runs)
+                for (double t : r)
+                    wMax = std::max(wMax, width(t));
+            const int nAcross = std::max(2, static_cast<int>(std::ceil(wMax / h - 1e-9)));
+            auto point = [&](double t, int k) {
+                const double a = nA(t), b = nBf(t);
+                const double n = k == 0 ? a : (k == nAcross ? b : a + (b - a) * k / nAcross);
+                const Vec2 p = pa + t * et + n * en;
+                return Eigen::Vector3d(p.x(), p.y(), 0.0);
+            };
+            for (const auto& r : runs)
+                for (std::size_t s = 0; s + 1 < r.size(); ++s)
+                    for (int k = 0; k < nAcross; ++k) {
+                        GapLidPanel gp;
+                        gp.bodyA = ia;
+                        gp.bodyB = ib;
+                        gp.corners = {point(r[s], k), point(r[s + 1], k), point(r[s + 1], k + 1),
+                                      point(r[s], k + 1)};
+                        out.push_back(gp);
+                    }
+        }
+    return out;
 }
 
 } // namespace davit::bem

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -31,5 +32,35 @@ bool insideHull(const PanelMesh& wetHull, const Eigen::Vector3d& x);
 
 /// Throws InputError when two bodies overlap; returns warnings (narrow gaps).
 std::vector<std::string> checkPlacement(const std::vector<PlacedHull>& bodies);
+
+// Gap damping lid panels (HydroOptions::gapDamping). Choice: a strip of the calm free surface
+// z = 0 between the FACING waterlines of each pair of bodies, in the pair's gap frame: n is
+// the direction from body a's waterline point nearest to body b to b's nearest point, t the
+// horizontal direction with (t, n, z) right-handed. At a station t the strip runs across the
+// gap from n_a(t) = the largest n of a's waterline polygon on that station to n_b(t) = the
+// smallest n of b's; it covers the stations where both waterlines exist and the local gap
+// width n_b − n_a is at most `maxWidth`. Stations are every facing waterline vertex of either
+// body (so the strip follows both piecewise-linear waterlines exactly) plus subdivisions to
+// at most `panelSize`; across, a uniform division into ceil(max width / panelSize) >= 2
+// panels. Panels are quads (normal +z) on z = 0.
+
+struct GapLidOptions {
+    /// Largest local gap width covered, m; 0 = the smaller of the two waterplanes' extents
+    /// across the gap (e.g. the RHIB's waterline beam beside a frigate).
+    double maxWidth = 0.0;
+    /// Target panel size, m; 0 = the smaller median waterline edge length of the pair.
+    double panelSize = 0.0;
+};
+
+struct GapLidPanel {
+    std::array<Eigen::Vector3d, 4> corners; ///< counter-clockwise seen from above, z = 0
+    int bodyA = 0, bodyB = 0;               ///< the pair whose gap it lies in
+};
+
+/// Gap lid panels for every pair of bodies that has a gap (empty for one body). Pairs with no
+/// facing stations within maxWidth give a warning naming both and no panels.
+std::vector<GapLidPanel> gapLidPanels(const std::vector<PlacedHull>& bodies,
+                                      const GapLidOptions& options,
+                                      std::vector<std::string>& warnings);
 
 } // namespace davit::bem

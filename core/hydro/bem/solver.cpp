@@ -91,14 +91,19 @@ struct QuadPoint {
 
 /// Everything about the panels that does not depend on frequency.
 struct Problem {
-    std::vector<SolverPanel> panels; ///< hull panels of all bodies, then lid panels
+    /// Hull panels of all bodies, then lid panels, then gap-lid panels (gap damping only).
+    std::vector<SolverPanel> panels;
     int nHull = 0;
+    int nLid = 0;
+    int nGap = 0;
+    double gapEps = 0.0; ///< ε of the damped free-surface condition on the gap lid
     int nBodies = 0;
     std::vector<Eigen::Vector3d> refPoints;
     std::vector<Vector6d> normal6;                  ///< hull panels: (n, (x - x_ref) × n)
     std::vector<std::vector<QuadPoint>> quadrature; ///< hull panels, weights sum to the area
     bem::MirrorSymmetry sym;
-    int nRepHull = 0; ///< orbits [0, nRepHull) are hull, the rest lid
+    int nRepHull = 0;             ///< orbits [0, nRepHull) are hull, the rest lid (or gap lid)
+    std::vector<char> orbitIsGap; ///< per orbit: a gap-lid orbit (after all lid orbits)
 
     int n() const { return static_cast<int>(panels.size()); }
     int nRep() const { return sym.nOrbits; }
@@ -209,6 +214,7 @@ Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& o
     if (!options.useLids)
         warnings.push_back("lids are off: irregular-frequency spikes may appear");
     pb.nHull = static_cast<int>(pb.panels.size());
+    pb.nLid = static_cast<int>(lids.size());
     pb.panels.insert(pb.panels.end(), lids.begin(), lids.end());
 
     for (int p = 0; p < pb.nHull; ++p) {
@@ -221,20 +227,49 @@ Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& o
         pb.normal6.push_back(n6);
         pb.quadrature.push_back(panelQuadrature(sp));
     }
+    return pb;
+}
 
+/// Appends the gap-lid panels (after the lids; they are `lid` panels for the kernels: on
+/// z = 0, normal +z) with the damping ε of the free-surface condition on them.
+void addGapPanels(Problem& pb, const std::vector<bem::GapLidPanel>& gaps, double eps)
+{
+    for (const auto& g : gaps) {
+        SolverPanel sp;
+        sp.corners = g.corners;
+        sp.nCorners = 4;
+        sp.geometry = computePanelGeometry(sp.corners.data(), 4);
+        sp.body = g.bodyA;
+        sp.lid = true;
+        if (!(sp.geometry.area > 0))
+            continue;
+        pb.panels.push_back(sp);
+        ++pb.nGap;
+    }
+    pb.gapEps = pb.nGap > 0 ? eps : 0.0;
+}
+
+/// Mirror symmetry of the whole panel set (hull, lid and gap-lid panels pair only with their
+/// own kind) and the orbit classification.
+void detectSymmetry(Problem& pb, const HydroOptions& options)
+{
     bem::SymmetryInput si;
-    for (const auto& sp : pb.panels) {
+    for (int p = 0; p < pb.n(); ++p) {
+        const auto& sp = pb.panels[static_cast<std::size_t>(p)];
         si.centroids.push_back(sp.geometry.centroid);
         si.normals.push_back(sp.geometry.normal);
         si.areas.push_back(sp.geometry.area);
-        si.kind.push_back(sp.lid ? 1 : 0);
+        si.kind.push_back(p >= pb.nHull + pb.nLid ? 2 : (sp.lid ? 1 : 0));
     }
     pb.sym = bem::detectMirrorSymmetry(si, options.useSymmetry, options.useSymmetry);
     pb.nRepHull = 0;
-    for (int r = 0; r < pb.sym.nOrbits; ++r)
-        if (!pb.panels[static_cast<std::size_t>(pb.sym.panel(r, 0))].lid)
+    pb.orbitIsGap.assign(static_cast<std::size_t>(pb.sym.nOrbits), 0);
+    for (int r = 0; r < pb.sym.nOrbits; ++r) {
+        const int p = pb.sym.panel(r, 0);
+        if (!pb.panels[static_cast<std::size_t>(p)].lid)
             ++pb.nRepHull;
-    return pb;
+        pb.orbitIsGap[static_cast<std::size_t>(r)] = p >= pb.nHull + pb.nLid ? 1 : 0;
+    }
 }
 
 /// σ_c = (1/G) Σ_g χ_c(g) σ∘g for every character c: columns c * m + k.
@@ -396,8 +431,23 @@ Eigen::MatrixXd solveLimit(const Problem& pb, LimitSystems& ls, std::vector<Eige
 
 struct FieldPoints {
     std::vector<Eigen::Vector3d> x; ///< on z = 0
-    Eigen::MatrixXd rs, rd;         ///< Rankine 1/r + 1/r₁ integrals, nPoints x nHull
+    /// Rankine 1/r + 1/r₁ integrals, nPoints x nHull (rd) and nPoints x (nHull + nGap) (rs).
+    Eigen::MatrixXd rs, rd;
+    std::vector<char> onGap; ///< the point lies on a gap-lid panel (damped surface there)
 };
+
+/// Point-in-panel test in the horizontal plane (convex panel, either orientation).
+bool insidePanel2d(const SolverPanel& p, const Eigen::Vector3d& x)
+{
+    int pos = 0, neg = 0;
+    for (int k = 0; k < p.nCorners; ++k) {
+        const Eigen::Vector3d& a = p.corners[static_cast<std::size_t>(k)];
+        const Eigen::Vector3d& b = p.corners[static_cast<std::size_t>((k + 1) % p.nCorners)];
+        const double c = (b.x() - a.x()) * (x.y() - a.y()) - (b.y() - a.y()) * (x.x() - a.x());
+        (c >= 0 ? pos : neg)++;
+    }
+    return pos == 0 || neg == 0;
+}
 
 FieldPoints prepareFieldPoints(const Problem& pb, const std::vector<Eigen::Vector3d>& pts)
 {
@@ -405,8 +455,10 @@ FieldPoints prepareFieldPoints(const Problem& pb, const std::vector<Eigen::Vecto
     for (const auto& p : pts)
         fp.x.emplace_back(p.x(), p.y(), 0.0);
     const int nP = static_cast<int>(fp.x.size());
-    fp.rs.resize(nP, pb.nHull);
+    const int g0 = pb.nHull + pb.nLid; // first gap panel
+    fp.rs.resize(nP, pb.nHull + pb.nGap);
     fp.rd.resize(nP, pb.nHull);
+    fp.onGap.assign(static_cast<std::size_t>(nP), 0);
     ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1)
     for (int i = 0; i < nP; ++i)
@@ -417,6 +469,13 @@ FieldPoints prepareFieldPoints(const Problem& pb, const std::vector<Eigen::Vecto
                                                      pb.panels[static_cast<std::size_t>(j)]);
                 fp.rs(i, j) = 2.0 * a.source;
                 fp.rd(i, j) = 2.0 * a.dipole;
+            }
+            for (int d = 0; d < pb.nGap; ++d) {
+                const SolverPanel& pd = pb.panels[static_cast<std::size_t>(g0 + d)];
+                fp.rs(i, pb.nHull + d) =
+                    2.0 * bem::rankineIntegrals(fp.x[static_cast<std::size_t>(i)], pd).source;
+                if (insidePanel2d(pd, fp.x[static_cast<std::size_t>(i)]))
+                    fp.onGap[static_cast<std::size_t>(i)] = 1;
             }
         });
     errors.rethrow("field-point influence");
@@ -455,6 +514,11 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     const int nM = pb.nModes(), nHd = static_cast<int>(opt.headings.size());
     const int m = nM + nHd;
     const cd I(0.0, 1.0);
+    // Gap lid (Problem::nGap > 0): ∂φ/∂z = K(1 − iε)φ there while G keeps ∂G/∂z = KG, so the
+    // free-surface integral of Green's identity leaves −iεK ∫_gap G φ dS on the right-hand
+    // side of every row: coefficient +iεK S of the gap unknowns (= −gapFactor·S below).
+    const bool hasGap = pb.nGap > 0;
+    const cd gapFactor(0.0, -pb.gapEps * K);
     double t = now();
 
     // Normal velocities: radiation (per unit velocity) and diffraction σ_D = −∂φ_I/∂n averaged
@@ -552,18 +616,21 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                     }
                 }
                 const bool lidRow = r >= nRH;
+                const bool gapRow = hasGap && pb.orbitIsGap[static_cast<std::size_t>(r)];
                 for (int q = 0; q < nR; ++q) {
                     const bool lidCol = q >= nRH;
+                    const bool gapCol = hasGap && pb.orbitIsGap[static_cast<std::size_t>(q)];
                     for (int c = 0; c < G; ++c) {
                         cd a = 0.0;
                         for (int g = 0; g < G; ++g) {
                             const int j = pb.sym.panel(q, g);
                             a += double(bem::MirrorSymmetry::character(c, g)) *
-                                 (lidCol ? K * sBlk(rr, j) : dBlk(rr, j));
+                                 (gapCol ? gapFactor * sBlk(rr, j)
+                                         : (lidCol ? K * sBlk(rr, j) : dBlk(rr, j)));
                         }
                         cd v = -a;
                         if (q == r)
-                            v += lidRow ? -4.0 * kPi : 2.0 * kPi;
+                            v += gapRow ? 4.0 * kPi : (lidRow ? -4.0 * kPi : 2.0 * kPi);
                         lt[static_cast<std::size_t>(c)](q, r) = v;
                     }
                 }
@@ -604,9 +671,9 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
         acc.worstRcond = rcond;
         acc.worstRcondOmega = omega;
     }
-    if (n > nH) {
+    if (pb.nLid > 0) {
         const double hullMax = phi.topRows(nH).cwiseAbs().maxCoeff();
-        const double lidMax = phi.bottomRows(n - nH).cwiseAbs().maxCoeff();
+        const double lidMax = phi.middleRows(nH, pb.nLid).cwiseAbs().maxCoeff();
         if (hullMax > 0)
             acc.maxLidRatio = std::max(acc.maxLidRatio, lidMax / hullMax);
     }
@@ -641,7 +708,28 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                 }
             });
         errors.rethrow("field points at ω = " + fmt(omega) + " rad/s");
-        const Eigen::MatrixXcd phiF = (dF * phiHull - sF * sigma) / (4.0 * kPi);
+        Eigen::MatrixXcd phiF = (dF * phiHull - sF * sigma) / (4.0 * kPi);
+        if (hasGap) {
+            // Gap lid term −iεK Σ_d S_d φ_d; on the damped surface η = φ_z/(iω) =
+            // −(iω/g)(1 − iε)φ.
+            const int g0 = pb.nHull + pb.nLid;
+            Eigen::MatrixXcd sG(nP, pb.nGap);
+#pragma omp parallel for schedule(dynamic, 1)
+            for (int i = 0; i < nP; ++i)
+                errors.run([&] {
+                    for (int d = 0; d < pb.nGap; ++d)
+                        sG(i, d) =
+                            fp.rs(i, nH + d) +
+                            bem::waveIntegrals(fp.x[static_cast<std::size_t>(i)],
+                                               pb.panels[static_cast<std::size_t>(g0 + d)], K)
+                                .g;
+                });
+            errors.rethrow("field points at ω = " + fmt(omega) + " rad/s");
+            phiF += gapFactor * (sG * phi.middleRows(g0, pb.nGap)) / (4.0 * kPi);
+            for (int i = 0; i < nP; ++i)
+                if (fp.onGap[static_cast<std::size_t>(i)])
+                    phiF.row(i) *= cd(1.0, -pb.gapEps);
+        }
         out.radiatedElevation = (omega * omega / opt.g) * phiF.leftCols(nM);
         out.diffractedElevation = (-I * omega / opt.g) * phiF.rightCols(nHd);
     } else {
@@ -696,8 +784,16 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
                   fmt(options.rho) + " kg/m³", "> 0", "use e.g. 1025");
     DAVIT_REQUIRE(std::isfinite(options.g) && options.g > 0, "gravity must be positive",
                   fmt(options.g) + " m/s²", "> 0", "use e.g. 9.80665");
-    DAVIT_REQUIRE(options.gapDamping == 0.0, "the gap damping lid is not available in this build",
-                  fmt(options.gapDamping), "0", "leave gapDamping at 0");
+    DAVIT_REQUIRE(std::isfinite(options.gapDamping) && options.gapDamping >= 0.0 &&
+                      options.gapDamping <= 1.0,
+                  "gap damping ε out of range", fmt(options.gapDamping), "0 <= ε <= 1",
+                  "use 0 (off) or a small value, typically 0.01 to 0.1");
+    DAVIT_REQUIRE(std::isfinite(options.gapWidth) && options.gapWidth >= 0.0,
+                  "gap lid width limit must be >= 0", fmt(options.gapWidth) + " m", ">= 0",
+                  "use 0 for the automatic width");
+    DAVIT_REQUIRE(std::isfinite(options.gapPanelSize) && options.gapPanelSize >= 0.0,
+                  "gap lid panel size must be >= 0", fmt(options.gapPanelSize) + " m", ">= 0",
+                  "use 0 for the automatic size");
 
     HydroDatabase db;
     db.headings = options.headings;
@@ -717,13 +813,6 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
                 ++(sp.lid ? info.nLidPanels : info.nWetPanels);
         db.bodies.push_back(info);
     }
-    db.nUnknowns = pb.n();
-    db.symmetry = pb.sym.description();
-    if (pb.G() > 1)
-        warnings.push_back("symmetry: mirror plane(s) " + db.symmetry + " used, " +
-                           std::to_string(pb.G()) + " sub-problems of " +
-                           std::to_string(pb.nRep()) + " unknowns instead of one of " +
-                           std::to_string(pb.n()));
     std::vector<bem::PlacedHull> placed;
     for (std::size_t b = 0; b < bodies.size(); ++b) {
         bem::PlacedHull ph;
@@ -736,6 +825,30 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
     if (bodies.size() > 1)
         for (auto& w : bem::checkPlacement(placed))
             warnings.push_back(std::move(w));
+    if (options.gapDamping > 0.0) {
+        if (bodies.size() < 2) {
+            warnings.push_back("gap damping needs two or more bodies: ignored");
+        } else {
+            bem::GapLidOptions go;
+            go.maxWidth = options.gapWidth;
+            go.panelSize = options.gapPanelSize;
+            addGapPanels(pb, bem::gapLidPanels(placed, go, warnings), options.gapDamping);
+            if (pb.nGap > 0)
+                warnings.push_back("gap damping lid: " + std::to_string(pb.nGap) +
+                                   " free-surface panels with ε = " + fmt(options.gapDamping) +
+                                   " between the hulls (results include an artificial loss)");
+        }
+    }
+    detectSymmetry(pb, options);
+    db.nUnknowns = pb.n();
+    db.symmetry = pb.sym.description();
+    db.gapDamping = pb.gapEps;
+    db.nGapPanels = pb.nGap;
+    if (pb.G() > 1)
+        warnings.push_back("symmetry: mirror plane(s) " + db.symmetry + " used, " +
+                           std::to_string(pb.G()) + " sub-problems of " +
+                           std::to_string(pb.nRep()) + " unknowns instead of one of " +
+                           std::to_string(pb.n()));
 
     std::vector<double> omegas = options.omegas;
     std::sort(omegas.begin(), omegas.end());

@@ -37,8 +37,18 @@ struct HydroOptions {
     bool computeLimits = true; ///< A(0) and A(∞)
     /// Points on the calm free surface (study frame) where elevation is returned.
     std::vector<Eigen::Vector3d> fieldPoints;
-    /// Gap damping lid: dissipation ε on the free surface between hulls (0 = off). See docs.
+    /// Gap damping lid (Chen 2005, "damping lid"): on a strip of the calm free surface
+    /// between each pair of hulls (bem::gapLidPanels of placement.h) the free-surface
+    /// condition becomes ∂φ/∂z = K(1 − iε)φ instead of ∂φ/∂z = Kφ (e^{iωt}: ε > 0 makes waves
+    /// decay as they cross the strip, e^{−εKx}, i.e. it DISSIPATES energy; it is a Rayleigh
+    /// pressure ρεωφ on the surface there). Adds one unknown φ per strip panel. 0 = off
+    /// (results identical to a run without it); typical 0.01–0.1; allowed 0..1. Tune ε so the
+    /// gap resonance peak matches model tests or CFD: potential flow has no viscous loss.
     double gapDamping = 0.0;
+    /// Largest local gap width covered by the gap lid, m (0 = the smaller waterplane extent
+    /// across the gap), and the lid's panel size, m (0 = the smaller median waterline edge).
+    double gapWidth = 0.0;
+    double gapPanelSize = 0.0;
     /// Called (on the calling thread) with each frequency's result as soon as it is solved,
     /// before the next frequency starts, so a caller can commit it to a cache (crash safety).
     std::function<void(const HydroFrequencyResult&)> onFrequency;
