@@ -10,7 +10,8 @@
 #   share/metainfo/ID.metainfo.xml    AppStream metadata
 #   share/icons/hicolor/{scalable,NxN}/apps/ID.{svg,png}   icon; PNGs rendered at build time
 #   share/man/man1/davit.1.gz, davit-cli.1.gz
-#   share/doc/davit/                  CHANGELOG.md, user-guide.md, cli.md
+#   share/doc/davit/                  copyright (Debian format: GPL-3.0-or-later, S175 offsets
+#                                     MIT), CHANGELOG.md, user-guide.md, cli.md
 # Debian's file triggers (shared-mime-info, desktop-file-utils, hicolor icon cache) update the
 # system databases on installation, so the package needs no maintainer scripts.
 
@@ -18,8 +19,14 @@ include(GNUInstallDirs)
 # Debian: /usr/share/doc/<package>, not GNUInstallDirs' share/doc/<PROJECT_NAME>.
 set(DAVIT_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/davit)
 
+# The id is a placeholder until the project has a domain: a real reverse-DNS id is set here (or
+# with -DDAVIT_APP_ID=org.example.Davit); every file name and reference follows it.
 set(DAVIT_APP_ID "invalid.example.Davit" CACHE STRING
     "Reverse-DNS application id (desktop file, metainfo, icon name)")
+# Licence of the product (SPDX). Davit links Qt Charts, which Qt licenses for open source only
+# under GPL-3.0 (/usr/share/doc/libqt6charts6/copyright), so Davit is GPL-3.0-or-later: LICENSE
+# (full text), the metainfo, the Debian copyright file and CPack say so.
+set(DAVIT_LICENSE_SPDX "GPL-3.0-or-later")
 # Date of the release in CHANGELOG.md (metainfo <release date>, man page footer).
 set(DAVIT_RELEASE_DATE "2026-12-13")
 
@@ -86,6 +93,8 @@ add_custom_target(davit_man ALL DEPENDS ${_mans})
 install(FILES ${_mans} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # --- documentation ----------------------------------------------------------------------------
+# Debian policy 12.5: the copyright file in /usr/share/doc/<package>.
+install(FILES debian/copyright DESTINATION ${DAVIT_DOC_DIR})
 foreach(doc CHANGELOG.md docs/user-guide.md docs/cli.md)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${doc})
     install(FILES ${PROJECT_SOURCE_DIR}/${doc} DESTINATION ${DAVIT_DOC_DIR})
@@ -115,6 +124,7 @@ set(CPACK_PACKAGE_CONTACT "Davit maintainers <davit@example.invalid>")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_HOMEPAGE_URL "${PROJECT_HOMEPAGE_URL}")
+set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
