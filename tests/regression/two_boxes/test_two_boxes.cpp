@@ -283,8 +283,11 @@ private slots:
         // Known shortfall of the solver (reported 2026-12-13): the sway-roll and surge-pitch
         // couplings of the 10 m box differ from their transposes by 0.5 % (B42 5.786e5 vs B24
         // 5.757e5 N s at 1.30 rad/s), 3.4e-3 of max |B| at 2552 unknowns (6.9e-3 for one box
-        // at 576). When the solver meets 1e-3 this check XPASSes and the marker must go.
-        QEXPECT_FAIL("", "B asymmetry of box meshes is 3.4e-3 > 1e-3 (solver, issue 4/5)",
+        // at 576). Cause (README, tests/unit/bem/test_symmetry_edges): the r^(2/3) flow round
+        // the sharp bottom edges, unresolved by uniform panels; the asymmetry falls as h^(4/3)
+        // here, h^2 with edge-graded panels. When the solver meets 1e-3 this check XPASSes and
+        // the marker must go.
+        QEXPECT_FAIL("", "B asymmetry of uniform box meshes is 3.4e-3 > 1e-3 (sharp edges)",
                      Continue);
         QVERIFY(asymB <= 1e-3);
         QVERIFY(minEig >= -1e-3);

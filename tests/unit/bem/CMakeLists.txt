@@ -1,1 +1,2 @@
 davit_add_test(NAME test_bem SOURCES test_bem.cpp LIBS davit_hydro LABELS unit)
+davit_add_test(NAME test_symmetry_edges SOURCES test_symmetry_edges.cpp LIBS davit_hydro LABELS unit)
