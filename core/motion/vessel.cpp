@@ -374,6 +374,10 @@ Vessel parseVessel(const std::string& jsonText, const std::string& source,
         v.externalStiffness = r.matrix("external_stiffness", 6, 6);
     if (r.has("external_damping"))
         v.externalDamping = r.matrix("external_damping", 6, 6);
+    if (r.has("alongside_stiffness"))
+        v.alongsideStiffness = r.matrix("alongside_stiffness", 6, 6);
+    if (r.has("alongside_damping"))
+        v.alongsideDamping = r.matrix("alongside_damping", 6, 6);
     if (r.has("roll_damping")) {
         Reader d = r.child("roll_damping");
         const std::string model = d.has("model") ? d.string("model") : "none";
@@ -457,6 +461,10 @@ std::string vesselToJson(const Vessel& v)
         j["external_stiffness"] = toJson(Eigen::MatrixXd(v.externalStiffness));
     if (!v.externalDamping.isZero())
         j["external_damping"] = toJson(Eigen::MatrixXd(v.externalDamping));
+    if (!v.alongsideStiffness.isZero())
+        j["alongside_stiffness"] = toJson(Eigen::MatrixXd(v.alongsideStiffness));
+    if (!v.alongsideDamping.isZero())
+        j["alongside_damping"] = toJson(Eigen::MatrixXd(v.alongsideDamping));
     json rd = {{"model", modelName(v.rollDamping.model)},
                {"reference_roll_amplitude_deg", radToDeg(v.rollDamping.referenceRollAmplitude)}};
     if (v.rollDamping.model == RollDampingModel::PercentCritical)

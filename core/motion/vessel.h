@@ -41,6 +41,10 @@
 //   "points": { "crane_tip": [0, -9.0, 8.0], "bridge": [20, 0, 12] },     // m, body axes
 //   "external_stiffness": [[...6...] x6],    // optional, N/m, N, N m about the origin, water axes
 //   "external_damping":   [[...6...] x6],    // optional, N s/m, ... (moorings, fenders, lines)
+//   "alongside_stiffness": [[...6...] x6],   // optional, small craft only: lines/fenders/helm
+//   "alongside_damping":   [[...6...] x6],   //   holding it ALONGSIDE the mother ship, acting on
+//         // its motion RELATIVE to the mother-ship point at its reference point (alongside.h);
+//         // N/m ... about the reference point, its body axes; used in both configurations
 //   "roll_damping": { "model": "ikeda",      // "none" | "percent_critical" | "ikeda"
 //                     "percent_critical": 5, // for percent_critical: ADDED to potential damping
 //                     "reference_roll_amplitude_deg": 5 },  // amplitude for regular-wave RAOs
@@ -127,6 +131,10 @@ struct Vessel {
     std::map<std::string, Eigen::Vector3d> points; ///< named points, body axes, m
     Matrix6d externalStiffness = Matrix6d::Zero();
     Matrix6d externalDamping = Matrix6d::Zero();
+    /// Station keeping relative to the mother ship (alongside.h), about the reference point,
+    /// body axes; zero = none.
+    Matrix6d alongsideStiffness = Matrix6d::Zero();
+    Matrix6d alongsideDamping = Matrix6d::Zero();
     RollDampingSettings rollDamping;
     std::optional<double> targetRollPeriod; ///< s
 

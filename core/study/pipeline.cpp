@@ -5,6 +5,7 @@
 #include "base/units.h"
 #include "base/version.h"
 #include "hydro/bem/placement.h"
+#include "motion/alongside.h"
 #include "motion/vessel_model.h"
 #include "ops/limits.h"
 #include "store/cache.h"
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 namespace davit {
@@ -334,9 +336,12 @@ HydroDatabase solveConfiguration(const std::string& label, const std::vector<Hyd
     return db;
 }
 
-/// The motion systems of the three solutions.
+/// The motion systems of the three solutions. "Alone" is the ship and the boat without
+/// hydrodynamic interaction but still joined by the boat's alongside lines (motion/alongside.h):
+/// ship and boat are both the two-body system over `alone` (ship = block 0, boat = block 1).
 struct Systems {
     MotionSystem pair, ship, boat;
+    std::shared_ptr<HydroDatabase> alone; ///< the two alone databases, block diagonal
 };
 
 Systems makeSystems(const StudyResults& r, std::vector<std::string>& warnings)
@@ -354,10 +359,21 @@ Systems makeSystems(const StudyResults& r, std::vector<std::string>& warnings)
     };
     sys.pair.hydro = &r.pair;
     sys.pair.bodies = {body(s.ship, r.pair, 0), body(s.boat, r.pair, 1)};
-    sys.ship.hydro = &r.shipAlone;
-    sys.ship.bodies = {body(s.ship, r.shipAlone, 0)};
-    sys.boat.hydro = &r.boatAlone;
-    sys.boat.bodies = {body(s.boat, r.boatAlone, 0)};
+    // The boat's lines/fenders/helm hold it alongside: the same coupling in both configurations.
+    const Vessel& boat = s.boat.vessel;
+    if (!boat.alongsideStiffness.isZero() || !boat.alongsideDamping.isZero()) {
+        sys.pair.couplingStiffness = alongsideCoupling(
+            boat.alongsideStiffness, Eigen::Vector3d::Zero(), s.boatPosition, s.boatYaw);
+        sys.pair.couplingDamping = alongsideCoupling(boat.alongsideDamping, Eigen::Vector3d::Zero(),
+                                                     s.boatPosition, s.boatYaw);
+    }
+    sys.alone =
+        std::make_shared<HydroDatabase>(combineWithoutInteraction(r.shipAlone, r.boatAlone));
+    sys.ship.hydro = sys.alone.get();
+    sys.ship.bodies = {body(s.ship, r.shipAlone, 0), body(s.boat, r.boatAlone, 0)};
+    sys.ship.couplingStiffness = sys.pair.couplingStiffness;
+    sys.ship.couplingDamping = sys.pair.couplingDamping;
+    sys.boat = sys.ship;
     return sys;
 }
 
@@ -444,7 +460,7 @@ OperatorLimits limitsOf(const Study& s)
 /// Version of the recipes below and of the code behind motions, statistics and grids: bump it
 /// when solveCells / the motion model / the statistics compute differently for the same inputs
 /// (a cached result of the old code would otherwise be reused).
-constexpr int kResultRecipeVersion = 1;
+constexpr int kResultRecipeVersion = 2; // 2: roll damping per frequency; alone = lines kept
 
 /// Key of the motions of one configuration: its panel solution, what the equations of motion
 /// are made of (mass, restoring, external and coupling matrices; the vessel definitions for
@@ -592,8 +608,10 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
     Systems sys = makeSystems(r, r.warnings);
     const std::array<std::string, 3> motionKeys = {
         motionKey(r.provenance[0].key, sys.pair, {&r.setup.ship, &r.setup.boat}, st),
-        motionKey(r.provenance[1].key, sys.ship, {&r.setup.ship}, st),
-        motionKey(r.provenance[2].key, sys.boat, {&r.setup.boat}, st)};
+        motionKey(r.provenance[1].key + r.provenance[2].key, sys.ship,
+                  {&r.setup.ship, &r.setup.boat}, st),
+        motionKey(r.provenance[1].key + r.provenance[2].key, sys.boat,
+                  {&r.setup.ship, &r.setup.boat}, st)};
     // What-if with unchanged motions (limits, statistic, or a sea that no damping depends on):
     // the stage-1 transfer functions of the previous run are still exact.
     const bool keep = !r.transfer.speeds.empty() && r.resultProvenance.size() >= 3 &&
@@ -638,7 +656,7 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
             inter.boat[c] = block(pair.xi[c], 1);
             inter.surfaceElevationAtP[c] = pair.elevation[c];
             alone.ship[c] = block(ship.xi[c], 0);
-            alone.boat[c] = block(boat.xi[c], 0);
+            alone.boat[c] = block(boat.xi[c], 1);
             alone.surfaceElevationAtP[c] = ship.elevation[c];
         }
         r.transfer = computeLarTransferFunctions(in);

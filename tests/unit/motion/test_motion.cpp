@@ -5,6 +5,7 @@
 #include "base/feedback.h"
 #include "base/units.h"
 #include "mesh/hydrostatics.h"
+#include "motion/alongside.h"
 #include "motion/coefficients.h"
 #include "motion/forward_speed.h"
 #include "motion/motion_system.h"
@@ -13,6 +14,8 @@
 #include "motion/roll_damping.h"
 #include "motion/vessel.h"
 #include "motion/vessel_model.h"
+
+#include <Eigen/Eigenvalues>
 
 #include <QtTest>
 
@@ -715,6 +718,63 @@ private slots:
         QVERIFY(std::abs(d.body.viscousDamping(0.0, 2 * wr, 0.1)(3, 3) - 0.05 * crit) <
                 1e-6 * crit);
         QVERIFY(std::abs(d.rollDamping.percentCritical - 0.05 * crit) < 1e-6 * crit);
+    }
+    void alongsideCouplingIdentities()
+    {
+        // alongside.h: C = Dᵀ K D is symmetric, positive semi-definite, and exerts no force
+        // when the pair moves as one rigid body (ξ_b = T ξ_s). Exact identities: 1e-9.
+        Matrix6d k = Matrix6d::Zero();
+        k(0, 0) = 3e3;
+        k(1, 1) = 2e3;
+        k(5, 5) = 1.6e4;
+        k(1, 5) = k(5, 1) = 1e3;
+        const Eigen::Vector3d os(0, 0, 0), ob(4.0, -9.0, 0.0);
+        const double yaw = degToRad(10.0);
+        const Eigen::MatrixXd c = alongsideCoupling(k, os, ob, yaw);
+        QCOMPARE(c.rows(), 12);
+        QVERIFY((c - c.transpose()).norm() < 1e-12 * c.norm());
+        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(c);
+        QVERIFY(eig.eigenvalues().minCoeff() > -1e-9 * eig.eigenvalues().maxCoeff());
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (int trial = 0; trial < 5; ++trial) {
+            Vector6d xs;
+            for (int i = 0; i < 6; ++i)
+                xs(i) = u(rng);
+            Matrix6d t = Matrix6d::Identity();
+            t.topRows<3>() = pointTransfer(ob - os);
+            Eigen::VectorXd x(12);
+            x << xs, t * xs;
+            QVERIFY((c * x).norm() < 1e-9 * c.norm() * x.norm());
+        }
+        // A relative sway of the boat alone is resisted by the (rotated) sway stiffness.
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(12);
+        x(7) = 1.0;
+        const double ky =
+            std::cos(yaw) * std::cos(yaw) * k(1, 1) + std::sin(yaw) * std::sin(yaw) * k(0, 0);
+        QVERIFY(std::abs((c * x)(7) - ky) < 1e-9 * ky);
+    }
+    void combinedWithoutInteractionEqualsSingles()
+    {
+        // Two single-body databases combined without interaction and without lines give each
+        // body's single RAO exactly (block diagonal system): 1e-10.
+        const HydroDatabase one = wamitHemisphere();
+        const HydroDatabase two = combineWithoutInteraction(one, one);
+        QCOMPARE(two.nBodies(), 2);
+        MotionSystem s1, s2;
+        s1.hydro = &one;
+        s1.bodies = {hemisphereBody()};
+        s2.hydro = &two;
+        s2.bodies = {hemisphereBody(), hemisphereBody()};
+        for (double w : {0.4, 0.8, 1.2}) {
+            const MotionSolution a = solveMotions(s1, 0.0, 0, w);
+            const MotionSolution b = solveMotions(s2, 0.0, 0, w);
+            QVERIFY((b.xi.head(6) - a.xi).norm() < 1e-10 * a.xi.norm());
+            QVERIFY((b.xi.tail(6) - a.xi).norm() < 1e-10 * a.xi.norm());
+        }
+        HydroDatabase other = one;
+        other.headings.push_back(1.0);
+        QVERIFY_THROWS_EXCEPTION(InputError, combineWithoutInteraction(one, other));
     }
     void farApartPairOfUncoupledBodiesEqualsSingle()
     {
