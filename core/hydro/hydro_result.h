@@ -40,6 +40,19 @@ struct HydroFrequencyResult {
     /// (diffracted, incident NOT included) per unit incident wave amplitude (nPoints x nHeadings).
     Eigen::MatrixXcd radiatedElevation;
     Eigen::MatrixXcd diffractedElevation;
+    /// Potential (m²/s) and fluid velocity ∇φ (m/s) at the velocity points
+    /// (HydroDatabase::velocityPoints, anywhere in the fluid): radiated per unit motion
+    /// amplitude of each mode (potential nVelPoints x 6N, velocity 3·nVelPoints x 6N with rows
+    /// 3p + 0, 1, 2 = x, y, z components of point p, study axes), scattered per unit incident
+    /// wave amplitude (incident NOT included; nVelPoints x nHeadings, 3·nVelPoints x
+    /// nHeadings), and the incident wave itself, φ_I = (i g/ω) e^{Kz} e^{−iK(x cos μ + y sin μ)}
+    /// and ∇φ_I (same shapes as scattered). Total diffraction field = incident + scattered.
+    Eigen::MatrixXcd radiatedPotential;
+    Eigen::MatrixXcd diffractedPotential;
+    Eigen::MatrixXcd incidentPotential;
+    Eigen::MatrixXcd radiatedVelocity;
+    Eigen::MatrixXcd diffractedVelocity;
+    Eigen::MatrixXcd incidentVelocity;
     bool ok = true;      ///< false: values are NaN and `failure` says why
     std::string failure; ///< reason when !ok
     /// Smallest reciprocal condition number (LAPACK 1-norm estimate) of the LU-factorised
@@ -78,6 +91,8 @@ struct HydroDatabase {
     bool lids = true;
     /// Points (study frame, z ignored: on the calm free surface) where elevation is computed.
     std::vector<Eigen::Vector3d> fieldPoints;
+    /// Points (study frame, z <= 0) where potential and velocity are computed.
+    std::vector<Eigen::Vector3d> velocityPoints;
     std::vector<HydroFrequencyResult> frequencies; ///< ascending omega
     Eigen::MatrixXd addedMassZero;     ///< ω -> 0 limit (6N x 6N), empty if not computed
     Eigen::MatrixXd addedMassInfinity; ///< ω -> ∞ limit (6N x 6N), empty if not computed

@@ -20,6 +20,7 @@
 #include "base/log.h"
 #include "base/units.h"
 #include "hydro/bem/dense_lu.h"
+#include "hydro/bem/field_kernels.h"
 #include "hydro/bem/kernels.h"
 #include "hydro/bem/placement.h"
 #include "hydro/bem/symmetry.h"
@@ -491,9 +492,16 @@ struct Accumulated {
     double maxLidRatio = 0.0;
 };
 
-void fillNaN(HydroFrequencyResult& r, int nModes, int nHead, int nPts, const std::string& why)
+void fillNaN(HydroFrequencyResult& r, int nModes, int nHead, int nPts, int nVel,
+             const std::string& why)
 {
     const cd cn(kNaN, kNaN);
+    r.radiatedPotential = Eigen::MatrixXcd::Constant(nVel, nModes, cn);
+    r.diffractedPotential = Eigen::MatrixXcd::Constant(nVel, nHead, cn);
+    r.incidentPotential = Eigen::MatrixXcd::Constant(nVel, nHead, cn);
+    r.radiatedVelocity = Eigen::MatrixXcd::Constant(3 * nVel, nModes, cn);
+    r.diffractedVelocity = Eigen::MatrixXcd::Constant(3 * nVel, nHead, cn);
+    r.incidentVelocity = Eigen::MatrixXcd::Constant(3 * nVel, nHead, cn);
     r.addedMass = Eigen::MatrixXd::Constant(nModes, nModes, kNaN);
     r.damping = Eigen::MatrixXd::Constant(nModes, nModes, kNaN);
     r.froudeKrylov = Eigen::MatrixXcd::Constant(nModes, nHead, cn);
@@ -502,6 +510,75 @@ void fillNaN(HydroFrequencyResult& r, int nModes, int nHead, int nPts, const std
     r.diffractedElevation = Eigen::MatrixXcd::Constant(nPts, nHead, cn);
     r.ok = false;
     r.failure = why;
+}
+
+/// Potential and velocity at HydroOptions::velocityPoints from the solved panel potentials
+/// (phi: all panels x m, sigma: hull panels x m; m = radiation modes then headings):
+///   4π φ(x)  = Σ_hull (D φ_j − S σ_j) − iεK Σ_gap S φ_d,
+///   4π ∇φ(x) = Σ_hull (∇D φ_j − ∇S σ_j) − iεK Σ_gap ∇S φ_d   (field_kernels.h).
+/// Radiation is solved per unit velocity: per unit motion amplitude multiply by iω.
+void velocityPoints(const Problem& pb, const HydroOptions& opt, double omega,
+                    const Eigen::MatrixXcd& phi, const Eigen::MatrixXcd& sigma,
+                    HydroFrequencyResult& out)
+{
+    const int nV = static_cast<int>(opt.velocityPoints.size());
+    const int nH = pb.nHull, nM = pb.nModes(), nHd = static_cast<int>(opt.headings.size());
+    const int m = nM + nHd, g0 = pb.nHull + pb.nLid;
+    const double K = omega * omega / opt.g;
+    const cd I(0.0, 1.0);
+    const cd gapFactor(0.0, -pb.gapEps * K);
+    Eigen::MatrixXcd pot(nV, m), vel(3 * nV, m);
+    ParallelErrors errors;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int i = 0; i < nV; ++i)
+        errors.run([&] {
+            const Eigen::Vector3d& x = opt.velocityPoints[static_cast<std::size_t>(i)];
+            Eigen::MatrixXcd d(4, nH), s(4, nH);
+            for (int j = 0; j < nH; ++j) {
+                const bem::FieldInfluence f =
+                    bem::fieldInfluence(x, pb.panels[static_cast<std::size_t>(j)], K);
+                d(0, j) = f.dipole;
+                d.block(1, j, 3, 1) = f.gradDipole;
+                s(0, j) = f.source;
+                s.block(1, j, 3, 1) = f.gradSource;
+            }
+            Eigen::MatrixXcd r = d * phi.topRows(nH) - s * sigma;
+            if (pb.nGap > 0) {
+                Eigen::MatrixXcd sg(4, pb.nGap);
+                for (int k = 0; k < pb.nGap; ++k) {
+                    const bem::FieldInfluence f =
+                        bem::fieldInfluence(x, pb.panels[static_cast<std::size_t>(g0 + k)], K);
+                    sg(0, k) = f.source;
+                    sg.block(1, k, 3, 1) = f.gradSource;
+                }
+                r += gapFactor * (sg * phi.middleRows(g0, pb.nGap));
+            }
+            r /= 4.0 * kPi;
+            pot.row(i) = r.row(0);
+            vel.middleRows(3 * i, 3) = r.bottomRows(3);
+        });
+    errors.rethrow("velocity points at ω = " + fmt(omega) + " rad/s");
+    out.radiatedPotential = I * omega * pot.leftCols(nM);
+    out.radiatedVelocity = I * omega * vel.leftCols(nM);
+    out.diffractedPotential = pot.rightCols(nHd);
+    out.diffractedVelocity = vel.rightCols(nHd);
+    out.incidentPotential.resize(nV, nHd);
+    out.incidentVelocity.resize(3 * nV, nHd);
+    for (int h = 0; h < nHd; ++h) {
+        const double cm = std::cos(opt.headings[static_cast<std::size_t>(h)]);
+        const double sm = std::sin(opt.headings[static_cast<std::size_t>(h)]);
+        for (int i = 0; i < nV; ++i) {
+            const Eigen::Vector3d& x = opt.velocityPoints[static_cast<std::size_t>(i)];
+            const cd p = I * (opt.g / omega) * std::exp(K * std::min(x.z(), 0.0)) *
+                         std::exp(-I * K * (x.x() * cm + x.y() * sm));
+            out.incidentPotential(i, h) = p;
+            out.incidentVelocity(3 * i, h) = -I * K * cm * p;
+            out.incidentVelocity(3 * i + 1, h) = -I * K * sm * p;
+            out.incidentVelocity(3 * i + 2, h) = K * p;
+        }
+    }
+    if (!pot.allFinite() || !vel.allFinite())
+        throw NumericalError("velocity points hold NaN or Inf at ω = " + fmt(omega) + " rad/s");
 }
 
 void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints& fp,
@@ -736,6 +813,7 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
         out.radiatedElevation.resize(0, nM);
         out.diffractedElevation.resize(0, nHd);
     }
+    velocityPoints(pb, opt, omega, phi, sigma, out);
     if (!out.addedMass.allFinite() || !out.damping.allFinite() || !out.diffraction.allFinite())
         throw NumericalError("forces hold NaN or Inf at ω = " + fmt(omega) + " rad/s");
 
@@ -878,6 +956,21 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
                                    ph.name + "': its elevation is meaningless");
     }
 
+    db.velocityPoints = options.velocityPoints;
+    for (std::size_t i = 0; i < options.velocityPoints.size(); ++i) {
+        const Eigen::Vector3d& x = options.velocityPoints[i];
+        DAVIT_REQUIRE(x.allFinite(), "velocity point " + std::to_string(i + 1) + " is not finite");
+        DAVIT_REQUIRE(x.z() <= 1e-9,
+                      "velocity point " + std::to_string(i + 1) +
+                          " lies above the calm free surface",
+                      "z = " + fmt(x.z()) + " m", "z <= 0", "give points in the water");
+        for (const auto& ph : placed)
+            if (bem::insideHull(ph.wetHull, Eigen::Vector3d(x.x(), x.y(), std::min(x.z(), 0.0))))
+                warnings.push_back("velocity point " + std::to_string(i + 1) +
+                                   " lies inside body '" + ph.name +
+                                   "': its potential and velocity are meaningless");
+    }
+
     const int nF = static_cast<int>(omegas.size());
     const double pRankine = 0.1; // progress share of the frequency-independent work
     feedback.stage("assembling Rankine influence (" + std::to_string(pb.n()) + " unknowns)");
@@ -918,7 +1011,8 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
             solveFrequency(pb, rs, fp, options, w, r, db.timings, acc, feedback, p0, p1, farStore);
         } catch (const NumericalError& e) {
             fillNaN(r, pb.nModes(), static_cast<int>(options.headings.size()),
-                    static_cast<int>(options.fieldPoints.size()), e.what());
+                    static_cast<int>(options.fieldPoints.size()),
+                    static_cast<int>(options.velocityPoints.size()), e.what());
             failures.push_back("ω = " + fmt(w) + " rad/s: " + e.what());
             acc.haskindDiff.emplace_back();
         }

@@ -37,6 +37,9 @@ struct HydroOptions {
     bool computeLimits = true; ///< A(0) and A(∞)
     /// Points on the calm free surface (study frame) where elevation is returned.
     std::vector<Eigen::Vector3d> fieldPoints;
+    /// Points in the fluid (study frame, z <= 0, also below the surface) where the potential
+    /// and the fluid velocity ∇φ are returned (HydroFrequencyResult::*Potential, *Velocity).
+    std::vector<Eigen::Vector3d> velocityPoints;
     /// Gap damping lid (Chen 2005, "damping lid"): on a strip of the calm free surface
     /// between each pair of hulls (bem::gapLidPanels of placement.h) the free-surface
     /// condition becomes ∂φ/∂z = K(1 − iε)φ instead of ∂φ/∂z = Kφ (e^{iωt}: ε > 0 makes waves
