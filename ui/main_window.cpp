@@ -1,8 +1,10 @@
 #include "main_window.h"
 
 #include "background_task.h"
+#include "cache_view.h"
 #include "hull_view.h"
 #include "import_hull_dialog.h"
+#include "limits_editor.h"
 #include "line_chart.h"
 #include "polar_painter.h"
 #include "polar_view.h"
@@ -12,9 +14,13 @@
 #include "base/error.h"
 #include "base/library_versions.h"
 #include "base/log.h"
+#include "base/paths.h"
 #include "base/units.h"
 #include "base/version.h"
 #include "davit_core.h"
+#include "ops/lar_statistics.h"
+#include "ops/limits.h"
+#include "study/pipeline.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -34,6 +40,7 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStackedWidget>
@@ -299,6 +306,7 @@ void MainWindow::buildMenus()
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Davit"), this, &MainWindow::showAbout);
+    addResultsMenus();
 }
 
 void MainWindow::buildDocks()
@@ -838,16 +846,38 @@ void MainWindow::runStudy()
                 self->m_results = r;
                 self->appendMessage(static_cast<int>(LogLevel::Info),
                                     tr("Study run finished in %1 s").arg(ms / 1000.0, 0, 'f', 1));
+                const QString previous = self->m_parameter->currentData().toString();
                 self->m_parameter->blockSignals(true);
                 self->m_parameter->clear();
                 for (const PolarGrid& g : resultGrids(*r, true))
                     if (g.configuration == "interaction")
                         self->m_parameter->addItem(QString::fromStdString(g.label),
                                                    QString::fromStdString(g.parameter));
+                // The combined map: every limit holds (ops/limits.h computeOperability).
+                self->m_parameter->addItem(tr("Operability (all limits)"),
+                                           QStringLiteral("operability_utilisation"));
+                const int keep = self->m_parameter->findData(previous);
+                self->m_parameter->setCurrentIndex(keep >= 0 ? keep : 0);
                 self->m_parameter->blockSignals(false);
+                int fromCache = 0, computed = 0;
+                for (const HydroProvenance& p : r->provenance) {
+                    fromCache += p.fromCache;
+                    computed += p.computed;
+                }
+                self->m_whatIfNote =
+                    tr("Run finished in %1 s: hydrodynamics %2")
+                        .arg(ms / 1000.0, 0, 'f', 1)
+                        .arg(computed == 0 ? tr("all from the cache")
+                             : fromCache == 0
+                                 ? tr("computed (%1 frequencies)").arg(computed)
+                                 : tr("%1 frequencies from the cache, %2 computed")
+                                       .arg(fromCache)
+                                       .arg(computed));
+                self->m_statusText->setText(self->m_whatIfNote);
                 self->showResults();
                 self->refreshTree();
                 self->m_tabs->setCurrentIndex(1);
+                self->updateResultsAfterEdit(); // edits made while it ran
             };
         },
         [self, clock](const QString& error, bool cancelled) {
@@ -866,13 +896,20 @@ void MainWindow::cancelWork()
 {
     if (m_runTask)
         m_runTask->cancel();
+    if (m_recomputeTask)
+        m_recomputeTask->cancel();
     if (m_sceneTask)
         m_sceneTask->cancel();
 }
 
 int MainWindow::currentParameter() const
 {
-    return m_parameter->currentIndex();
+    // Index of ops/lar_parameters.h; -1 for none or the operability map.
+    const std::string name = m_parameter->currentData().toString().toStdString();
+    for (const LarParameterInfo& info : larParameters())
+        if (name == info.name)
+            return index(info.id);
+    return -1;
 }
 
 void MainWindow::showResults()
@@ -880,30 +917,65 @@ void MainWindow::showResults()
     if (!m_results || m_parameter->currentIndex() < 0)
         return;
     const bool significant = m_statistic->currentIndex() == 0;
-    const std::vector<PolarGrid> grids = resultGrids(*m_results, significant);
+    const Statistic st = significant ? Statistic::Significant : Statistic::Rms;
     const std::string name = m_parameter->currentData().toString().toStdString();
-    const PolarGrid *alone = nullptr, *inter = nullptr, *diff = nullptr;
-    for (const PolarGrid& g : grids) {
-        if (g.parameter != name)
-            continue;
-        if (g.configuration == "alone")
-            alone = &g;
-        else if (g.configuration == "interaction")
-            inter = &g;
-        else if (g.configuration == "difference")
-            diff = &g;
+    const Study& study = m_results->setup.study;
+    OperatorLimits limits = OperatorLimits::defaults();
+    try {
+        limits = studyLimits(study);
+    } catch (const std::exception& e) {
+        appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
     }
-    if (alone && inter && diff)
-        m_polar->setGrids(*alone, *inter, *diff);
+    if (name == "operability_utilisation") {
+        // Combined map: largest value/limit over every limit, contour at 1 = operable boundary.
+        const LarStatistics& stats = m_results->statistics;
+        const OperabilityMap a = computeOperability(stats, limits, Configuration::Alone);
+        const OperabilityMap i = computeOperability(stats, limits, Configuration::Interaction);
+        const PolarGrid ga = a.utilisationGrid(stats.seaState);
+        const PolarGrid gi = i.utilisationGrid(stats.seaState);
+        auto pct = [](const OperabilityMap& m) {
+            return tr("operable %1 % of cells").arg(100.0 * m.operableFraction, 0, 'f', 0);
+        };
+        m_polar->setGrids(ga, gi, differenceGrid(gi, ga), {pct(a), pct(i), QString()});
+    } else {
+        // The limit in the shown statistic (a significant limit is twice the RMS one).
+        const std::vector<PolarGrid> grids = allLarPolarGrids(m_results->statistics, st, &limits);
+        const PolarGrid *alone = nullptr, *inter = nullptr, *diff = nullptr;
+        for (const PolarGrid& g : grids) {
+            if (g.parameter != name)
+                continue;
+            if (g.configuration == "alone")
+                alone = &g;
+            else if (g.configuration == "interaction")
+                inter = &g;
+            else if (g.configuration == "difference")
+                diff = &g;
+        }
+        if (alone && inter && diff)
+            m_polar->setGrids(*alone, *inter, *diff);
+    }
+    m_polar->setInfoText(resultsInfoText());
 }
 
 void MainWindow::showCell(int speed, int heading)
 {
-    if (!m_results)
+    if (!m_results || speed < 0 || heading < 0)
         return;
-    const CellCurves c = cellCurves(*m_results, currentParameter(), speed, heading);
+    int parameter = currentParameter();
+    QString prefix;
+    if (parameter < 0 && m_parameter->currentData().toString() == "operability_utilisation") {
+        // The operability map's cell: the curves of the parameter that governs it.
+        const OperabilityMap m = computeOperability(
+            m_results->statistics, studyLimits(m_results->setup.study), Configuration::Interaction);
+        if (speed < m.governing.rows() && heading < m.governing.cols())
+            parameter = m.governing(speed, heading);
+        prefix = tr("governing ");
+    }
+    const CellCurves c = cellCurves(*m_results, parameter, speed, heading);
     if (c.omega.empty())
         return;
+    if (!prefix.isEmpty())
+        m_statusText->setText(tr("Governing limit at this cell: %1").arg(c.title));
     m_raoChart->setCurves(
         tr("RAO: %1").arg(c.title), tr("ω [rad/s]"), tr("|H| [%1 per m]").arg(c.unit),
         {{tr("alone"), c.omega, c.raoAlone}, {tr("interaction"), c.omega, c.raoInteraction}});
@@ -916,7 +988,7 @@ void MainWindow::showCell(int speed, int heading)
 void MainWindow::exportPlot()
 {
     const int i = m_exportConfig->currentIndex(); // interaction, alone, difference
-    PolarView* v = m_polar->view(i == 0 ? 1 : i == 1 ? 0 : 2);
+    const PolarView* v = m_polar->view(i == 0 ? 1 : i == 1 ? 0 : 2);
     if (v->grid().values.size() == 0) {
         m_statusText->setText(tr("Nothing to export: run the study first."));
         return;
@@ -928,16 +1000,14 @@ void MainWindow::exportPlot()
     if (f.isEmpty())
         return;
     QString err;
-    if (!exportPolar(v->grid(), f, &err, v->options()))
+    if (!exportPlotTo(f, i, &err))
         QMessageBox::critical(this, tr("Export plot"), err);
-    else
-        m_statusText->setText(tr("Wrote %1").arg(f));
 }
 
 void MainWindow::exportGrid()
 {
     const int i = m_exportConfig->currentIndex();
-    PolarView* v = m_polar->view(i == 0 ? 1 : i == 1 ? 0 : 2);
+    const PolarView* v = m_polar->view(i == 0 ? 1 : i == 1 ? 0 : 2);
     if (v->grid().values.size() == 0) {
         m_statusText->setText(tr("Nothing to export: run the study first."));
         return;
@@ -949,10 +1019,36 @@ void MainWindow::exportGrid()
     if (f.isEmpty())
         return;
     QString err;
-    if (!exportPolarCsv(v->grid(), f, &err))
+    if (!exportGridTo(f, i, &err))
         QMessageBox::critical(this, tr("Export grid"), err);
-    else
-        m_statusText->setText(tr("Wrote %1").arg(f));
+}
+
+bool MainWindow::exportPlotTo(const QString& path, int config, QString* error)
+{
+    const PolarView* v = m_polar->view(config == 0 ? 1 : config == 1 ? 0 : 2);
+    QString err;
+    PolarPaintOptions o = v->options();
+    o.highlightSpeed = o.highlightHeading = -1;
+    const bool ok = v->grid().values.size() > 0 && exportPolar(v->grid(), path, &err, o);
+    if (v->grid().values.size() == 0)
+        err = tr("Nothing to export: run the study first.");
+    if (error)
+        *error = err;
+    m_statusText->setText(ok ? tr("Wrote %1").arg(path) : err);
+    return ok;
+}
+
+bool MainWindow::exportGridTo(const QString& path, int config, QString* error)
+{
+    const PolarView* v = m_polar->view(config == 0 ? 1 : config == 1 ? 0 : 2);
+    QString err;
+    const bool ok = v->grid().values.size() > 0 && exportPolarCsv(v->grid(), path, &err);
+    if (v->grid().values.size() == 0)
+        err = tr("Nothing to export: run the study first.");
+    if (error)
+        *error = err;
+    m_statusText->setText(ok ? tr("Wrote %1").arg(path) : err);
+    return ok;
 }
 
 bool MainWindow::waitIdle(int timeoutMs)
@@ -966,6 +1062,187 @@ bool MainWindow::waitIdle(int timeoutMs)
         QThread::msleep(5);
     }
     return false;
+}
+
+void MainWindow::addResultsMenus()
+{
+    m_statistic->setObjectName(QStringLiteral("statisticCombo"));
+    m_exportConfig->setObjectName(QStringLiteral("exportConfigCombo"));
+
+    auto* dock = new QDockWidget(tr("Operator limits"), this);
+    dock->setObjectName(QStringLiteral("limitsDock"));
+    auto* scroll = new QScrollArea(dock);
+    scroll->setWidgetResizable(true);
+    m_limitsEditor = new LimitsEditor(m_doc, scroll);
+    scroll->setWidget(m_limitsEditor);
+    dock->setWidget(scroll);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    connect(m_limitsEditor, &LimitsEditor::editRejected, this, [this](const QString& m) {
+        appendMessage(static_cast<int>(LogLevel::Error), m);
+        m_statusText->setText(m);
+    });
+
+    auto* tools = new QMenu(tr("&Tools"), this);
+    tools->setObjectName(QStringLiteral("toolsMenu"));
+    QAction* cache = tools->addAction(tr("&Cache…"), this, [this] { openCacheView(); });
+    cache->setObjectName(QStringLiteral("cacheAction"));
+    tools->addAction(dock->toggleViewAction());
+    QAction* before = nullptr;
+    for (QAction* a : menuBar()->actions())
+        if (a->menu() && a->text() == tr("&Help"))
+            before = a;
+    menuBar()->insertMenu(before, tools);
+
+    m_whatIfTimer = new QTimer(this);
+    m_whatIfTimer->setSingleShot(true);
+    m_whatIfTimer->setInterval(250); // a sea-state spin box being turned: recompute once
+    connect(m_whatIfTimer, &QTimer::timeout, this, &MainWindow::recomputeInBackground);
+    connect(m_doc, &StudyDocument::changed, this, &MainWindow::updateResultsAfterEdit);
+}
+
+namespace {
+/// Same study apart from its name and file.
+bool sameStudy(Study a, const Study& b)
+{
+    a.name = b.name;
+    a.file = b.file;
+    return studyToJson(a) == studyToJson(b);
+}
+} // namespace
+
+void MainWindow::updateResultsAfterEdit()
+{
+    if (!m_results || !m_doc->hasStudy() || m_runTask)
+        return;
+    const Study& b = m_doc->study();
+    Study a = m_results->setup.study;
+    if (sameStudy(a, b)) {
+        m_whatIfTimer->stop(); // e.g. undone back to what is shown
+        return;
+    }
+    a.limits = b.limits;
+    a.statistic = b.statistic;
+    if (sameStudy(a, b)) {
+        // Limits or statistic only: the RMS statistics stand; only the grids' limits, the
+        // statistic they are given in and the operability change (milliseconds).
+        QElapsedTimer t;
+        t.start();
+        try {
+            const OperatorLimits limits = studyLimits(b);
+            m_results->grids =
+                allLarPolarGrids(m_results->statistics, studyStatistic(b), &limits);
+            m_results->setup.study.limits = b.limits;
+            m_results->setup.study.statistic = b.statistic;
+        } catch (const std::exception& e) {
+            appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
+            return;
+        }
+        showResults();
+        m_whatIfNote = tr("Limits changed: grids and operability recomputed in %1 ms from the "
+                          "kept statistics (no panel solve; hydrodynamics from the last run).")
+                           .arg(t.nsecsElapsed() / 1e6, 0, 'f', 1);
+        m_statusText->setText(m_whatIfNote);
+        m_polar->setInfoText(resultsInfoText());
+        return;
+    }
+    a.sea = b.sea;
+    if (sameStudy(a, b)) {
+        m_whatIfTimer->start(); // motions and statistics, in the background
+        return;
+    }
+    m_whatIfTimer->stop();
+    m_whatIfNote = tr("The study changed since this run (not only the sea state or limits): the "
+                      "plots show the previous run. Study > Run updates them; panel solutions "
+                      "still valid come from the cache.");
+    m_polar->setInfoText(resultsInfoText());
+}
+
+void MainWindow::recomputeInBackground()
+{
+    if (!m_results || !m_doc->hasStudy() || m_runTask)
+        return;
+    if (m_recomputeTask) {
+        m_whatIfTimer->start(); // after the one in progress
+        return;
+    }
+    std::shared_ptr<StudyResults> base = m_results;
+    auto copy = std::make_shared<StudyResults>(*m_results);
+    const Study study = m_doc->study();
+    auto clock = std::make_shared<QElapsedTimer>();
+    clock->start();
+    QPointer<MainWindow> self(this);
+    m_recomputeTask = BackgroundTask::start(
+        this, tr("Recomputing motions and statistics for the new sea state"),
+        [self, base, copy, study, clock](Feedback& fb) -> std::function<void()> {
+            recomputeStatistics(*copy, study, fb); // no panel solve (pipeline.h)
+            return [self, base, copy, clock] {
+                if (!self)
+                    return;
+                self->m_recomputeTask = nullptr;
+                if (self->m_results != base)
+                    return; // a new run replaced the results meanwhile
+                self->m_results = copy;
+                self->m_whatIfNote =
+                    tr("Sea state changed: motions and statistics recomputed in %1 ms from the "
+                       "kept panel solutions (no panel solve).")
+                        .arg(clock->nsecsElapsed() / 1e6, 0, 'f', 0);
+                self->m_statusText->setText(self->m_whatIfNote);
+                self->showResults();
+                self->updateResultsAfterEdit(); // edits made meanwhile
+            };
+        },
+        [self](const QString& error, bool cancelled) {
+            if (!self)
+                return;
+            self->m_recomputeTask = nullptr;
+            self->appendMessage(static_cast<int>(cancelled ? LogLevel::Warning : LogLevel::Error),
+                                cancelled ? tr("Recompute cancelled") : error);
+            self->m_statusText->setText(cancelled ? tr("Cancelled") : error);
+        });
+    trackTask(m_recomputeTask, true);
+}
+
+QString MainWindow::resultsInfoText() const
+{
+    if (!m_results)
+        return {};
+    QStringList parts;
+    for (const HydroProvenance& p : m_results->provenance) {
+        const QString where =
+            p.computed == 0 ? tr("from the cache (%1 ω)").arg(p.fromCache)
+            : p.fromCache == 0
+                ? tr("computed (%1 ω, %2 s)").arg(p.computed).arg(p.seconds, 0, 'f', 1)
+                : tr("%1 ω from the cache, %2 computed").arg(p.fromCache).arg(p.computed);
+        parts << QStringLiteral("%1 %2").arg(QString::fromStdString(p.configuration), where);
+    }
+    QString text = tr("Hydrodynamics: %1.").arg(parts.join(QStringLiteral("; ")));
+    if (!m_whatIfNote.isEmpty())
+        text += QStringLiteral(" ") + m_whatIfNote;
+    return text;
+}
+
+CacheView* MainWindow::openCacheView()
+{
+    auto* v = new CacheView(cachePath().toStdString(), this);
+    v->setAttribute(Qt::WA_DeleteOnClose);
+    if (m_runTask || m_recomputeTask)
+        v->setMaintenanceEnabled(false, tr("A study run is using the cache: wait until it ends"));
+    v->show();
+    return v;
+}
+
+QString MainWindow::cachePath() const
+{
+    try {
+        return QString::fromStdString(defaultCachePath().string());
+    } catch (const std::exception&) {
+        return {};
+    }
+}
+
+QString MainWindow::statusText() const
+{
+    return m_statusText->text();
 }
 
 void MainWindow::showAbout()

@@ -35,6 +35,8 @@ class HullView;
 class PolarCompareWidget;
 class LineChartView;
 class BackgroundTask;
+class LimitsEditor;
+class CacheView;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -56,6 +58,22 @@ public:
     /// Edits used by the editors (and tests): each is one undoable step.
     void setGap(double gapM);
 
+    // ---- results (polar plots, cell charts, export, limits, cache) ----
+    /// The last finished run (kept up to date by what-if recomputes); null before a run.
+    std::shared_ptr<const StudyResults> results() const { return m_results; }
+    LineChartView* raoChart() const { return m_raoChart; }
+    LineChartView* spectrumChart() const { return m_spectrumChart; }
+    LimitsEditor* limitsEditor() const { return m_limitsEditor; }
+    /// Writes the plot of configuration `config` (0 interaction, 1 alone, 2 difference, as the
+    /// export combo) to path (.png, .svg, .pdf). False with *error set on failure.
+    bool exportPlotTo(const QString& path, int config, QString* error = nullptr);
+    /// Writes the grid of configuration `config` as CSV (core writePolarCsv).
+    bool exportGridTo(const QString& path, int config, QString* error = nullptr);
+    /// The cache file the study runs use (base/paths.h defaultCachePath: $DAVIT_CACHE, XDG).
+    QString cachePath() const;
+    /// Status bar text (tests).
+    QString statusText() const;
+
 public slots:
     void showAbout();
     void openDemo();
@@ -64,6 +82,8 @@ public slots:
     bool save();
     bool saveAs();
     void importHull();
+    /// Tools > Cache…: a non-modal cache view (deleted on close).
+    CacheView* openCacheView();
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -89,6 +109,16 @@ private:
     void tryEdit(const QString& text, const QString& field,
                  const std::function<void(davit::Study&)>& change);
     int currentParameter() const;
+    /// Adds the Tools menu (Cache…, Operator limits) and the limits dock; wires the what-if
+    /// recompute to study edits. Called once from buildMenus.
+    void addResultsMenus();
+    /// After a study edit: limits only -> grids and operability redrawn at once (no solve);
+    /// sea state / statistic -> recomputeStatistics() in the background (no panel solve);
+    /// anything else -> the results are marked out of date.
+    void updateResultsAfterEdit();
+    void recomputeInBackground();
+    /// One line: where the hydrodynamics came from, timings, operable fractions.
+    QString resultsInfoText() const;
 
     StudyDocument* m_doc = nullptr;
     HullView* m_view = nullptr;
@@ -134,6 +164,10 @@ private:
     BackgroundTask* m_runTask = nullptr;
     BackgroundTask* m_sceneTask = nullptr;
     std::shared_ptr<StudyResults> m_results;
+    LimitsEditor* m_limitsEditor = nullptr;
+    BackgroundTask* m_recomputeTask = nullptr;
+    QTimer* m_whatIfTimer = nullptr;
+    QString m_whatIfNote; ///< how the shown results were last updated
 };
 
 /// Multi-line text with the versions of Davit, Qt, VTK, Eigen and SQLite.

@@ -320,6 +320,21 @@ PolarCell PolarPainter::cellAt(const QPointF& p, const QRectF& rect, const Polar
     return cell;
 }
 
+QPointF PolarPainter::cellCentre(const PolarCell& cell, const QRectF& rect, const PolarGrid& grid,
+                                 const PolarPaintOptions& o)
+{
+    const PolarLayout L = layout(rect, grid, o);
+    if (!gridUsable(grid) || !cell.valid() || cell.speed >= static_cast<int>(grid.speeds.size()) ||
+        cell.heading >= static_cast<int>(grid.headings.size()))
+        return L.centre;
+    const AxisBounds sb = speedBoundsKn(grid.speeds);
+    const AxisBounds hb = headingBoundsDeg(grid.headings);
+    const auto i = static_cast<std::size_t>(cell.speed);
+    const auto j = static_cast<std::size_t>(cell.heading);
+    const double r = 0.5 * (sb.lo[i] + sb.hi[i]) * L.radius / L.outerSpeedKn;
+    return polarPoint(L.centre, r, 0.5 * (hb.lo[j] + hb.hi[j]));
+}
+
 void PolarPainter::paint(QPainter& painter, const QRectF& rect, const PolarGrid& grid,
                          const PolarPaintOptions& o)
 {
@@ -460,6 +475,20 @@ void PolarPainter::paint(QPainter& painter, const QRectF& rect, const PolarGrid&
         painter.setPen(QPen(QColor(255, 80, 0), f * 0.15));
         painter.drawPath(
             sectorPath(L.centre, sb.lo[i] * scale, sb.hi[i] * scale, hb.lo[j], hb.hi[j]));
+    }
+
+    // Selected cell: black outline inside a white one, visible on every colour.
+    if (o.selectedSpeed >= 0 && o.selectedSpeed < ns && o.selectedHeading >= 0 &&
+        o.selectedHeading < nh) {
+        const auto i = static_cast<std::size_t>(o.selectedSpeed);
+        const auto j = static_cast<std::size_t>(o.selectedHeading);
+        const QPainterPath sel =
+            sectorPath(L.centre, sb.lo[i] * scale, sb.hi[i] * scale, hb.lo[j], hb.hi[j]);
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(Qt::white, f * 0.30));
+        painter.drawPath(sel);
+        painter.setPen(QPen(Qt::black, f * 0.12));
+        painter.drawPath(sel);
     }
 
     if (o.headingLabels) {

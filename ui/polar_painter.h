@@ -51,6 +51,8 @@ struct PolarPaintOptions {
     QColor background = Qt::white;
     int highlightSpeed = -1;   ///< index of a cell to outline (hover), or -1
     int highlightHeading = -1; ///< index of a cell to outline (hover), or -1
+    int selectedSpeed = -1;    ///< index of the selected cell (click), outlined black/white
+    int selectedHeading = -1;  ///< index of the selected cell (click), or -1
 };
 
 /// Where the parts of the plot go inside the target rectangle (device units of the painter).
@@ -83,6 +85,11 @@ public:
     /// The cell under a point of the painted plot (same rect and options as paint()).
     static PolarCell cellAt(const QPointF& point, const QRectF& rect, const PolarGrid& grid,
                             const PolarPaintOptions& options = {});
+
+    /// The point in the middle of a cell (half-way between its speed and heading bounds), in
+    /// the coordinates of rect; the centre of the disk for an invalid cell.
+    static QPointF cellCentre(const PolarCell& cell, const QRectF& rect, const PolarGrid& grid,
+                              const PolarPaintOptions& options = {});
 
     /// Colour for the normalised value t in [0, 1] (clamped). For Diverging, t = 0.5 is zero.
     static QColor colour(double t, ColourMap map);

@@ -48,12 +48,25 @@ QString PolarView::describeCell(const PolarCell& c) const
         .arg(QString::fromStdString(m_grid.unit), QString::fromStdString(m_grid.statistic));
 }
 
+QPoint PolarView::cellCentre(const PolarCell& cell) const
+{
+    return PolarPainter::cellCentre(cell, rect(), m_grid, m_options).toPoint();
+}
+
+void PolarView::setSelectedCell(const PolarCell& cell)
+{
+    m_selected = cell;
+    update();
+}
+
 void PolarView::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
     PolarPaintOptions o = m_options;
     o.highlightSpeed = m_hover.speed;
     o.highlightHeading = m_hover.heading;
+    o.selectedSpeed = m_selected.speed;
+    o.selectedHeading = m_selected.heading;
     PolarPainter::paint(p, rect(), m_grid, o);
 }
 
@@ -90,6 +103,11 @@ void PolarView::leaveEvent(QEvent*)
 PolarCompareWidget::PolarCompareWidget(QWidget* parent) : QWidget(parent)
 {
     auto* v = new QVBoxLayout(this);
+    m_info = new QLabel(this);
+    m_info->setObjectName(QStringLiteral("polarInfo"));
+    m_info->setWordWrap(true);
+    m_info->hide();
+    v->addWidget(m_info);
     auto* h = new QHBoxLayout;
     for (auto*& view : m_views) {
         view = new PolarView(this);
@@ -102,35 +120,57 @@ PolarCompareWidget::PolarCompareWidget(QWidget* parent) : QWidget(parent)
     m_readout->setObjectName(QStringLiteral("polarReadout"));
     m_readout->setText(tr("Hover a cell to read its value; click it for its RAO and spectrum."));
     v->addWidget(m_readout);
+    m_selectedReadout = new QLabel(this);
+    m_selectedReadout->setObjectName(QStringLiteral("polarSelected"));
+    m_selectedReadout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    v->addWidget(m_selectedReadout);
+    connect(this, &PolarCompareWidget::cellClicked, this, [this](int speed, int heading) {
+        m_selected = {speed, heading};
+        for (auto* view : m_views)
+            view->setSelectedCell(m_selected);
+        updateSelectedText();
+    });
 }
 
 void PolarCompareWidget::setGrids(const PolarGrid& alone, const PolarGrid& interaction,
-                                  const PolarGrid& difference)
+                                  const PolarGrid& difference, const QStringList& extraTitles)
 {
+    const PolarGrid& old = m_views[1]->grid();
+    if (old.speeds != interaction.speeds || old.headings != interaction.headings)
+        m_selected = {};
     // Same colour scale for alone and interaction so that the two can be compared by eye.
     PolarPaintOptions o;
     const auto [a0, a1] = PolarPainter::valueRange(alone, o);
     const auto [i0, i1] = PolarPainter::valueRange(interaction, o);
     o.valueMin = std::min(a0, i0);
     o.valueMax = std::max(a1, i1);
-    m_views[0]->setGrid(alone, o);
-    m_views[1]->setGrid(interaction, o);
     PolarPaintOptions d;
     d.colourMap = ColourMap::Diverging;
-    m_views[2]->setGrid(difference, d);
+    PolarPaintOptions opts[3] = {o, o, d};
+    const PolarGrid* grids[3] = {&alone, &interaction, &difference};
+    for (int i = 0; i < 3; ++i) {
+        if (i < extraTitles.size())
+            opts[i].extraTitle = extraTitles[i];
+        m_views[i]->setGrid(*grids[i], opts[i]);
+        m_views[i]->setSelectedCell(m_selected);
+    }
+    updateSelectedText();
 }
 
 void PolarCompareWidget::clear(const QString& message)
 {
-    for (auto* view : m_views)
+    m_selected = {};
+    for (auto* view : m_views) {
         view->setGrid(PolarGrid{});
+        view->setSelectedCell({});
+    }
     m_readout->setText(message);
+    m_selectedReadout->clear();
+    setInfoText({});
 }
 
-void PolarCompareWidget::onHover(int speed, int heading)
+QString PolarCompareWidget::describeAll(int speed, int heading) const
 {
-    if (speed < 0 || heading < 0)
-        return;
     QStringList parts;
     const char* names[3] = {"alone", "interaction", "difference"};
     for (int i = 0; i < 3; ++i) {
@@ -138,7 +178,43 @@ void PolarCompareWidget::onHover(int speed, int heading)
         if (!t.isEmpty())
             parts << QStringLiteral("%1: %2").arg(QLatin1String(names[i]), t);
     }
-    m_readout->setText(parts.join(QStringLiteral("   |   ")));
+    return parts.join(QStringLiteral("   |   "));
+}
+
+void PolarCompareWidget::onHover(int speed, int heading)
+{
+    if (speed < 0 || heading < 0)
+        return;
+    m_readout->setText(describeAll(speed, heading));
+}
+
+void PolarCompareWidget::selectCell(int speed, int heading)
+{
+    emit cellClicked(speed, heading);
+}
+
+void PolarCompareWidget::updateSelectedText()
+{
+    m_selectedReadout->setText(
+        m_selected.valid()
+            ? tr("Selected: %1").arg(describeAll(m_selected.speed, m_selected.heading))
+            : QString());
+}
+
+QString PolarCompareWidget::selectedText() const
+{
+    return m_selectedReadout->text();
+}
+
+void PolarCompareWidget::setInfoText(const QString& text)
+{
+    m_info->setText(text);
+    m_info->setVisible(!text.isEmpty());
+}
+
+QString PolarCompareWidget::infoText() const
+{
+    return m_info->text();
 }
 
 QString PolarCompareWidget::hoverText() const

@@ -1,0 +1,70 @@
+#pragma once
+// The operator limits of the open study, one row per launch-and-recovery parameter: the limit
+// in the parameter's edge unit (m/s², m/s, m, deg) and in the study's statistic (RMS or
+// significant = 2 RMS, seaway/statistics.h), and where the number comes from — the published
+// or engineering default of core/ops/limits.h, or "study" when the study file sets it.
+//
+// Every change is one undoable edit of the study (StudyDocument::edit, the study's
+// QUndoStack); consecutive edits of one limit merge into one undo step. "Default" removes the
+// study's value so that the default applies again. The study file cannot disable a limit (a
+// value must be > 0, Study::validate), so neither can the editor.
+//
+// studyLimits() is the same rule as the pipeline's (defaults, then the study's values in the
+// study's statistic, core/study/pipeline.cpp limitsOf); the GUI uses it to redraw contours
+// and the operability map after a limit edit without re-running anything but the grids.
+
+#include "ops/limits.h"
+#include "study/study.h"
+
+#include <QWidget>
+
+#include <map>
+#include <string>
+
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+
+namespace davit::ui {
+
+class StudyDocument;
+
+/// "significant" -> Significant, else Rms (Study::statistic).
+Statistic studyStatistic(const Study& study);
+/// Defaults of ops/limits.h overridden by study.limits (edge unit, study statistic).
+OperatorLimits studyLimits(const Study& study);
+
+class LimitsEditor : public QWidget {
+    Q_OBJECT
+public:
+    explicit LimitsEditor(StudyDocument* doc, QWidget* parent = nullptr);
+
+    /// Sets one limit (parameter name of ops/lar_parameters.h, value in the edge unit and the
+    /// study's statistic) as one undoable edit. False, and editRejected(), when refused.
+    bool setLimit(const std::string& parameter, double valueEdge);
+    /// Back to the default of ops/limits.h (removes the study's value), one undoable edit.
+    void resetLimit(const std::string& parameter);
+    /// The spin box of a parameter (tests), nullptr for an unknown name.
+    QDoubleSpinBox* spinBox(const std::string& parameter) const;
+    /// The source text shown for a parameter ("study", or the default's reference).
+    QString sourceText(const std::string& parameter) const;
+
+signals:
+    void editRejected(const QString& message);
+
+private:
+    void refresh();
+
+    struct Row {
+        QDoubleSpinBox* value = nullptr;
+        QLabel* statistic = nullptr;
+        QLabel* source = nullptr;
+        QPushButton* reset = nullptr;
+    };
+    StudyDocument* m_doc;
+    std::map<std::string, Row> m_rows;
+    QLabel* m_header = nullptr;
+    bool m_refreshing = false;
+};
+
+} // namespace davit::ui
