@@ -371,8 +371,15 @@ Systems makeSystems(const StudyResults& r, std::vector<std::string>& warnings)
         std::make_shared<HydroDatabase>(combineWithoutInteraction(r.shipAlone, r.boatAlone));
     sys.ship.hydro = sys.alone.get();
     sys.ship.bodies = {body(s.ship, r.shipAlone, 0), body(s.boat, r.boatAlone, 0)};
+    // Alone, the ship is the ship without the boat: the lines' reaction on it (a 7 t boat on a
+    // 3700 t ship) is left out (rows 1-6 zero), so that its motions are exactly those of the
+    // ship alone; the boat is held relative to that ship motion.
     sys.ship.couplingStiffness = sys.pair.couplingStiffness;
     sys.ship.couplingDamping = sys.pair.couplingDamping;
+    if (sys.ship.couplingStiffness.size())
+        sys.ship.couplingStiffness.topRows(6).setZero();
+    if (sys.ship.couplingDamping.size())
+        sys.ship.couplingDamping.topRows(6).setZero();
     sys.boat = sys.ship;
     return sys;
 }
