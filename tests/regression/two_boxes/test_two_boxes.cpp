@@ -125,11 +125,12 @@ class TestTwoBoxes : public QObject {
 private slots:
     void initTestCase()
     {
-        // Panels of about 0.833 m on the 10 m box (12 x 12 x 6: 528 wet), 0.786 m on the turned
-        // box (9 x 9 x 6: 297 wet), about as fine as Aquaplus's 560 panels per box.
+        // Panels of about 0.5 m on the 10 m box (20 x 20 x 10: 1200 wet), 0.505 m on the turned
+        // box (14 x 14 x 10: 756 wet), cosine-graded toward the bottom and vertical edges (the
+        // r^(2/3) flow round the sharp edges, README section 2).
         std::vector<HydroBody> bodies = {
-            body("cube", test::box(10, 10, 5, 10.0 / 20, true), {100, 0, 0}, 0),
-            body("rotated_cube", test::box(7.0710678, 7.0710678, 5, 7.0710678 / 14, true),
+            body("cube", test::box(10, 10, 5, 10.0 / 20, true, 1.0), {100, 0, 0}, 0),
+            body("rotated_cube", test::box(7.0710678, 7.0710678, 5, 7.0710678 / 14, true, 1.0),
                  {0, 0, 0}, 45)};
         NullFeedback fb;
         m_pair = solveHydro(bodies, options(kOmegas, {45.0}), fb);
@@ -281,14 +282,13 @@ private slots:
               m_pair.checks.haskindMaxRelError);
         QVERIFY(asymA <= 1e-3);
         // Known shortfall of the solver (reported 2026-12-13): the sway-roll and surge-pitch
-        // couplings of the 10 m box differ from their transposes by 0.5 % (B42 5.786e5 vs B24
-        // 5.757e5 N s at 1.30 rad/s), 3.4e-3 of max |B| at 2552 unknowns (6.9e-3 for one box
-        // at 576). Cause (README, tests/unit/bem/test_symmetry_edges): the r^(2/3) flow round
-        // the sharp bottom edges, unresolved by uniform panels; the asymmetry falls as h^(4/3)
-        // here, h^2 with edge-graded panels. When the solver meets 1e-3 this check XPASSes and
-        // the marker must go.
-        QEXPECT_FAIL("", "B asymmetry of uniform box meshes is 3.4e-3 > 1e-3 (sharp edges)",
-                     Continue);
+        // couplings of the 10 m box differ from their transposes: 1.7e-3 of max |B| with the
+        // edge-graded meshes (B42 5.668e5 vs B24 5.654e5 N s at 1.30 rad/s), 3.4e-3 with the
+        // regular grid of the same size. Cause (README, tests/unit/bem/test_symmetry_edges): the
+        // r^(2/3) flow round the sharp bottom edges; the asymmetry falls as h^(4/3) on regular
+        // grids, h^2 on graded ones. When the solver meets 1e-3 this check XPASSes and the
+        // marker must go.
+        QEXPECT_FAIL("", "B asymmetry of the box pair is 1.7e-3 > 1e-3 (sharp edges)", Continue);
         QVERIFY(asymB <= 1e-3);
         QVERIFY(minEig >= -1e-3);
         QVERIFY(m_pair.checks.haskindMaxRelError <= 0.02);
