@@ -2,39 +2,217 @@
 
 #include "background_task.h"
 #include "hull_view.h"
+#include "mesh/generators.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_ops.h"
 
+#include "base/error.h"
+
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPointer>
 #include <QPushButton>
+#include <QRadioButton>
+#include <QStackedWidget>
+#include <QTimer>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace davit::ui {
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct ParameterDef {
+    const char* name;
+    const char* label;
+    double value, lo, hi;
+    int decimals;
+    const char* unit; ///< "" for dimensionless
+};
+
+struct GeneratorDef {
+    const char* kind;
+    const char* label;
+    std::vector<ParameterDef> parameters;
+};
+
+/// Defaults as in `davit-cli mesh generate` (app/cli/cmd_mesh.cpp) where it has them.
+const std::vector<GeneratorDef>& generatorDefs()
+{
+    static const std::vector<GeneratorDef> defs = {
+        {"box",
+         "Box (L × B × T)",
+         {{"length", "Length L", 10.0, 0.01, 1e4, 3, "m"},
+          {"beam", "Beam B", 5.0, 0.01, 1e4, 3, "m"},
+          {"draft", "Draft T", 2.0, 0.01, 1e4, 3, "m"},
+          {"freeboard", "Freeboard", 2.0, 0.0, 1e4, 3, "m"},
+          {"panels", "Wet panels", 600, 8, 50000, 0, ""}}},
+        {"cylinder",
+         "Vertical cylinder",
+         {{"radius", "Radius R", 5.0, 0.01, 1e4, 3, "m"},
+          {"draft", "Draft T", 10.0, 0.01, 1e4, 3, "m"},
+          {"freeboard", "Freeboard", 5.0, 0.0, 1e4, 3, "m"},
+          {"panels", "Wet panels", 600, 8, 50000, 0, ""}}},
+        {"hemisphere",
+         "Hemisphere (floating half sphere)",
+         {{"radius", "Radius R", 5.0, 0.01, 1e4, 3, "m"},
+          {"panels", "Wet panels", 1000, 8, 50000, 0, ""}}},
+        {"wigley",
+         "Wigley hull",
+         {{"length", "Length L", 100.0, 0.1, 1e4, 3, "m"},
+          {"beam", "Beam B", 10.0, 0.01, 1e4, 3, "m"},
+          {"draft", "Draft T", 6.25, 0.01, 1e4, 3, "m"},
+          {"c1", "c1", 0.2, -10, 10, 3, ""},
+          {"c2", "c2", 0.0, -10, 10, 3, ""},
+          {"c3", "c3", 1.0, -10, 10, 3, ""},
+          {"freeboard", "Freeboard", 3.0, 0.0, 1e4, 3, "m"},
+          {"panels", "Wet panels", 1000, 8, 50000, 0, ""}}},
+        {"s175",
+         "S175 container ship",
+         {{"draft", "Draft (from baseline)", 9.5, 0.1, 30, 3, "m"},
+          {"panels", "Wet panels", 1500, 50, 50000, 0, ""}}},
+        {"frigate", "Demo frigate", {{"panels", "Wet panels", 1400, 50, 50000, 0, ""}}},
+        {"rhib", "Demo RHIB", {{"panels", "Wet panels", 400, 50, 50000, 0, ""}}},
+    };
+    return defs;
+}
+
+const GeneratorDef* findDef(const QString& kind)
+{
+    for (const GeneratorDef& d : generatorDefs())
+        if (kind == QLatin1String(d.kind))
+            return &d;
+    return nullptr;
+}
+
+const GeneratorDef& requireDef(const QString& kind)
+{
+    const GeneratorDef* d = findDef(kind);
+    if (!d)
+        throw InputError("unknown hull generator", kind.toStdString(),
+                         hullGeneratorKinds().join(QStringLiteral(", ")).toStdString());
+    return *d;
+}
+
+/// The parameters of `kind` with defaults filled in.
+QMap<QString, double> completed(const QString& kind, const QMap<QString, double>& given)
+{
+    const GeneratorDef& d = requireDef(kind);
+    QMap<QString, double> p;
+    for (const ParameterDef& q : d.parameters) {
+        const QString name = QLatin1String(q.name);
+        p[name] = given.value(name, q.value);
+    }
+    for (auto it = given.begin(); it != given.end(); ++it)
+        if (!p.contains(it.key()))
+            throw InputError(
+                "the generator has no such parameter",
+                QStringLiteral("%1.%2").arg(kind, it.key()).toStdString(),
+                hullGeneratorParameters(kind).join(QStringLiteral(", ")).toStdString());
+    return p;
+}
+
+} // namespace
+
+QStringList hullGeneratorKinds()
+{
+    QStringList k;
+    for (const GeneratorDef& d : generatorDefs())
+        k << QLatin1String(d.kind);
+    return k;
+}
+
+QStringList hullGeneratorParameters(const QString& kind)
+{
+    QStringList k;
+    for (const ParameterDef& q : requireDef(kind).parameters)
+        k << QLatin1String(q.name);
+    return k;
+}
+
+PanelMesh generateHull(const QString& kind, const QMap<QString, double>& parameters)
+{
+    const QMap<QString, double> p = completed(kind, parameters);
+    const int n = static_cast<int>(std::lround(p.value(QStringLiteral("panels"))));
+    auto v = [&](const char* name) { return p.value(QLatin1String(name)); };
+    if (kind == QLatin1String("box"))
+        return makeBox(v("length"), v("beam"), v("draft"), v("freeboard"), n);
+    if (kind == QLatin1String("cylinder"))
+        return makeCylinder(v("radius"), v("draft"), v("freeboard"), n);
+    if (kind == QLatin1String("hemisphere"))
+        return makeHemisphere(v("radius"), n);
+    if (kind == QLatin1String("wigley")) {
+        WigleyParameters w;
+        w.length = v("length");
+        w.beam = v("beam");
+        w.draft = v("draft");
+        w.c1 = v("c1");
+        w.c2 = v("c2");
+        w.c3 = v("c3");
+        w.freeboard = v("freeboard");
+        return makeWigley(w, n);
+    }
+    if (kind == QLatin1String("s175"))
+        return makeS175(v("draft"), n);
+    if (kind == QLatin1String("frigate"))
+        return makeFrigate(n);
+    return makeRhib(n); // requireDef() above admits nothing else
+}
+
+QString hullGeneratorDescription(const QString& kind, const QMap<QString, double>& parameters)
+{
+    const QMap<QString, double> p = completed(kind, parameters);
+    QStringList parts;
+    for (const ParameterDef& q : requireDef(kind).parameters) {
+        const double x = p.value(QLatin1String(q.name));
+        if (QLatin1String(q.name) == QLatin1String("panels"))
+            parts << QStringLiteral("%1 wet panels").arg(std::lround(x));
+        else
+            parts << QStringLiteral("%1 %2%3").arg(
+                QLatin1String(q.name), QString::number(x, 'g', 10),
+                *q.unit ? QStringLiteral(" ") + QLatin1String(q.unit) : QString());
+    }
+    return kind + QStringLiteral(": ") + parts.join(QStringLiteral(", "));
 }
 
 ImportHullDialog::ImportHullDialog(QWidget* parent) : QDialog(parent)
 {
     setWindowTitle(tr("Import hull"));
     auto* top = new QVBoxLayout(this);
-    auto* fileRow = new QHBoxLayout;
-    m_file = new QLineEdit(this);
+
+    // Source: a file or a generator.
+    auto* sourceRow = new QHBoxLayout;
+    m_fromFile = new QRadioButton(tr("Hull file"), this);
+    m_fromFile->setObjectName(QStringLiteral("importFromFile"));
+    m_fromGenerator = new QRadioButton(tr("Generator"), this);
+    m_fromGenerator->setObjectName(QStringLiteral("importFromGenerator"));
+    m_fromFile->setChecked(true);
+    sourceRow->addWidget(new QLabel(tr("Source:"), this));
+    sourceRow->addWidget(m_fromFile);
+    sourceRow->addWidget(m_fromGenerator);
+    sourceRow->addStretch(1);
+    top->addLayout(sourceRow);
+    connect(m_fromFile, &QRadioButton::toggled, this, &ImportHullDialog::updateSource);
+
+    m_fileRow = new QWidget(this);
+    auto* fileRow = new QHBoxLayout(m_fileRow);
+    fileRow->setContentsMargins(0, 0, 0, 0);
+    m_file = new QLineEdit(m_fileRow);
     m_file->setObjectName(QStringLiteral("importFile"));
-    auto* browseButton = new QPushButton(tr("Browse…"), this);
-    fileRow->addWidget(new QLabel(tr("Hull file (.gdf, .dat, .stl):"), this));
+    auto* browseButton = new QPushButton(tr("Browse…"), m_fileRow);
+    fileRow->addWidget(new QLabel(tr("File (.gdf, .dat, .stl):"), m_fileRow));
     fileRow->addWidget(m_file, 1);
     fileRow->addWidget(browseButton);
-    top->addLayout(fileRow);
+    top->addWidget(m_fileRow);
     connect(browseButton, &QPushButton::clicked, this, &ImportHullDialog::browse);
     connect(m_file, &QLineEdit::editingFinished, this, [this] {
         if (m_file->text() != filePath() || !hasMesh())
@@ -42,7 +220,57 @@ ImportHullDialog::ImportHullDialog(QWidget* parent) : QDialog(parent)
     });
 
     auto* body = new QHBoxLayout;
+    auto* left = new QVBoxLayout;
+
+    // Generator and its parameters (one form per generator).
+    auto* genBox = new QGroupBox(tr("Generator"), this);
+    m_generatorBox = genBox;
+    auto* gl = new QVBoxLayout(genBox);
+    m_kind = new QComboBox(genBox);
+    m_kind->setObjectName(QStringLiteral("generatorKind"));
+    m_parameterPages = new QStackedWidget(genBox);
+    for (const GeneratorDef& d : generatorDefs()) {
+        m_kind->addItem(tr(d.label), QLatin1String(d.kind));
+        auto* page = new QWidget(m_parameterPages);
+        auto* form = new QFormLayout(page);
+        form->setContentsMargins(0, 0, 0, 0);
+        for (const ParameterDef& q : d.parameters) {
+            auto* s = new QDoubleSpinBox(page);
+            s->setObjectName(
+                QStringLiteral("gen_%1_%2").arg(QLatin1String(d.kind), QLatin1String(q.name)));
+            s->setRange(q.lo, q.hi);
+            s->setDecimals(q.decimals);
+            s->setValue(q.value);
+            s->setKeyboardTracking(false);
+            if (*q.unit)
+                s->setSuffix(QStringLiteral(" ") + QLatin1String(q.unit));
+            form->addRow(tr(q.label), s);
+            m_parameters[QLatin1String(d.kind)][QLatin1String(q.name)] = s;
+            connect(s, &QDoubleSpinBox::valueChanged, this, [this] {
+                if (m_fromGenerator->isChecked())
+                    m_generateTimer->start();
+            });
+        }
+        m_parameterPages->addWidget(page);
+    }
+    gl->addWidget(m_kind);
+    gl->addWidget(m_parameterPages);
+    left->addWidget(genBox);
+    connect(m_kind, &QComboBox::currentIndexChanged, this, [this](int i) {
+        m_parameterPages->setCurrentIndex(i);
+        if (m_fromGenerator->isChecked())
+            m_generateTimer->start();
+    });
+    m_generateTimer = new QTimer(this);
+    m_generateTimer->setSingleShot(true);
+    m_generateTimer->setInterval(250); // one generation after a burst of parameter edits
+    connect(m_generateTimer, &QTimer::timeout, this, &ImportHullDialog::startGenerate);
+
+    // Name and transform.
     auto* form = new QFormLayout;
+    m_name = new QLineEdit(this);
+    m_name->setObjectName(QStringLiteral("importName"));
+    form->addRow(tr("Name"), m_name);
     m_scale = new QDoubleSpinBox(this);
     m_scale->setDecimals(6);
     m_scale->setRange(1e-6, 1e6);
@@ -68,7 +296,9 @@ ImportHullDialog::ImportHullDialog(QWidget* parent) : QDialog(parent)
     m_info = new QLabel(this);
     m_info->setWordWrap(true);
     form->addRow(m_info);
-    body->addLayout(form);
+    left->addLayout(form);
+    left->addStretch(1);
+    body->addLayout(left);
     m_preview = new HullView(this);
     m_preview->setMinimumSize(420, 320);
     body->addWidget(m_preview, 1);
@@ -90,16 +320,47 @@ ImportHullDialog::ImportHullDialog(QWidget* parent) : QDialog(parent)
     for (QDoubleSpinBox* s : {m_scale, m_offset[0], m_offset[1], m_offset[2], m_rotation[0],
                               m_rotation[1], m_rotation[2]})
         connect(s, &QDoubleSpinBox::valueChanged, this, &ImportHullDialog::updatePreview);
-    resize(900, 520);
+    updateSource();
+    resize(960, 600);
 }
 
 QString ImportHullDialog::filePath() const
 {
-    return m_file->text();
+    return isGenerated() ? QString() : m_file->text();
 }
 QString ImportHullDialog::errorText() const
 {
     return m_error->isHidden() ? QString() : m_error->text();
+}
+bool ImportHullDialog::isGenerated() const
+{
+    return m_fromGenerator->isChecked();
+}
+QString ImportHullDialog::generatorText() const
+{
+    return isGenerated() ? m_rawDescription : QString();
+}
+QString ImportHullDialog::hullName() const
+{
+    return m_name->text().trimmed();
+}
+
+void ImportHullDialog::updateSource()
+{
+    const bool file = m_fromFile->isChecked();
+    m_fileRow->setEnabled(file);
+    m_generatorBox->setEnabled(!file);
+    // The hull shown belongs to the other source: drop it.
+    ++m_generation;
+    m_loading = false;
+    m_raw = PanelMesh();
+    m_rawDescription.clear();
+    m_error->hide();
+    m_info->clear();
+    m_preview->setObjects({});
+    m_buttons->button(QDialogButtonBox::Ok)->setEnabled(false);
+    if (!file)
+        m_generateTimer->start();
 }
 
 void ImportHullDialog::browse()
@@ -113,9 +374,41 @@ void ImportHullDialog::browse()
     }
 }
 
+void ImportHullDialog::finishMesh(int gen, PanelMesh m, const QString& description)
+{
+    if (gen != m_generation)
+        return;
+    m_raw = std::move(m);
+    m_rawDescription = description;
+    m_loading = false;
+    m_error->hide();
+    updatePreview();
+    m_buttons->button(QDialogButtonBox::Ok)->setEnabled(true);
+    emit loadFinished(true);
+}
+
+void ImportHullDialog::failMesh(int gen, const QString& error)
+{
+    if (gen != m_generation)
+        return;
+    m_raw = PanelMesh();
+    m_rawDescription.clear();
+    m_loading = false;
+    m_error->setText(error);
+    m_error->show();
+    m_info->setText(isGenerated() ? tr("No hull generated.") : tr("No hull read."));
+    m_preview->setObjects({});
+    m_buttons->button(QDialogButtonBox::Ok)->setEnabled(false);
+    emit loadFinished(false);
+}
+
 void ImportHullDialog::load(const QString& path)
 {
+    if (!m_fromFile->isChecked())
+        m_fromFile->setChecked(true); // updateSource() clears the generated hull
+    m_generateTimer->stop();
     m_file->setText(path);
+    m_name->setText(QFileInfo(path).completeBaseName());
     m_loading = true;
     m_error->hide();
     m_info->setText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
@@ -130,25 +423,88 @@ void ImportHullDialog::load(const QString& path)
             PanelMesh m = readMesh(path.toStdString(), o, &info);
             m.name = QFileInfo(path).completeBaseName().toStdString();
             return [self, gen, m = std::move(m)]() mutable {
-                if (!self || gen != self->m_generation)
-                    return;
-                self->m_raw = std::move(m);
-                self->m_loading = false;
-                self->updatePreview();
-                self->m_buttons->button(QDialogButtonBox::Ok)->setEnabled(true);
-                emit self->loadFinished(true);
+                if (self)
+                    self->finishMesh(gen, std::move(m), {});
             };
         },
         [self, gen](const QString& error, bool) {
-            if (!self || gen != self->m_generation)
-                return;
-            self->m_raw = PanelMesh();
-            self->m_loading = false;
-            self->m_error->setText(error);
-            self->m_error->show();
-            self->m_info->setText(tr("No hull read."));
-            self->m_preview->setObjects({});
-            emit self->loadFinished(false);
+            if (self)
+                self->failMesh(gen, error);
+        });
+}
+
+QMap<QString, double> ImportHullDialog::generatorValues() const
+{
+    QMap<QString, double> p;
+    const QString kind = m_kind->currentData().toString();
+    const auto boxes = m_parameters.value(kind);
+    for (auto it = boxes.begin(); it != boxes.end(); ++it)
+        p[it.key()] = it.value()->value();
+    return p;
+}
+
+void ImportHullDialog::generate(const QString& kind, const QMap<QString, double>& parameters)
+{
+    const int index = m_kind->findData(kind);
+    if (index < 0) {
+        failMesh(m_generation, tr("unknown hull generator '%1' (%2)")
+                                   .arg(kind, hullGeneratorKinds().join(QStringLiteral(", "))));
+        return;
+    }
+    const bool wasFile = !m_fromGenerator->isChecked();
+    m_kind->blockSignals(true);
+    m_kind->setCurrentIndex(index);
+    m_parameterPages->setCurrentIndex(index);
+    m_kind->blockSignals(false);
+    const auto boxes = m_parameters.value(kind);
+    for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+        if (!boxes.contains(it.key())) {
+            failMesh(
+                m_generation,
+                tr("the generator '%1' has no parameter '%2' (%3)")
+                    .arg(kind, it.key(), hullGeneratorParameters(kind).join(QStringLiteral(", "))));
+            return;
+        }
+        QDoubleSpinBox* b = boxes.value(it.key());
+        b->blockSignals(true);
+        b->setValue(it.value());
+        b->blockSignals(false);
+    }
+    if (wasFile)
+        m_fromGenerator->setChecked(true); // updateSource() starts the timer
+    startGenerate();
+}
+
+void ImportHullDialog::startGenerate()
+{
+    m_generateTimer->stop();
+    if (!m_fromGenerator->isChecked())
+        return;
+    const QString kind = m_kind->currentData().toString();
+    const QMap<QString, double> p = generatorValues();
+    if (m_name->text().isEmpty() || hullGeneratorKinds().contains(m_name->text()) ||
+        QFileInfo(m_file->text()).completeBaseName() == m_name->text())
+        m_name->setText(kind); // a name the user typed is kept
+    m_loading = true;
+    m_error->hide();
+    m_info->setText(tr("Generating %1…").arg(kind));
+    m_buttons->button(QDialogButtonBox::Ok)->setEnabled(false);
+    const int gen = ++m_generation;
+    QPointer<ImportHullDialog> self(this);
+    BackgroundTask::start(
+        this, tr("Generating hull"),
+        [self, gen, kind, p](Feedback&) -> std::function<void()> {
+            PanelMesh m = generateHull(kind, p);
+            m.name = kind.toStdString();
+            const QString description = hullGeneratorDescription(kind, p);
+            return [self, gen, m = std::move(m), description]() mutable {
+                if (self)
+                    self->finishMesh(gen, std::move(m), description);
+            };
+        },
+        [self, gen](const QString& error, bool) {
+            if (self)
+                self->failMesh(gen, error);
         });
 }
 
@@ -163,18 +519,40 @@ void ImportHullDialog::setTransform(double scale, const Eigen::Vector3d& offset,
     updatePreview();
 }
 
+double ImportHullDialog::scale() const
+{
+    return m_scale->value();
+}
+Eigen::Vector3d ImportHullDialog::offset() const
+{
+    return {m_offset[0]->value(), m_offset[1]->value(), m_offset[2]->value()};
+}
+Eigen::Vector3d ImportHullDialog::rotationDeg() const
+{
+    return {m_rotation[0]->value(), m_rotation[1]->value(), m_rotation[2]->value()};
+}
+
 PanelMesh ImportHullDialog::mesh() const
 {
-    if (m_raw.nPanels() == 0)
-        return {};
-    PanelMesh m = m_raw;
-    m.scale(m_scale->value());
-    const Eigen::Matrix3d R =
-        rotationXYZ(m_rotation[0]->value() * kDeg, m_rotation[1]->value() * kDeg,
-                    m_rotation[2]->value() * kDeg);
-    m.transform(R,
-                Eigen::Vector3d(m_offset[0]->value(), m_offset[1]->value(), m_offset[2]->value()));
-    return m;
+    return transformedMesh(m_raw, scale(), offset(), rotationDeg());
+}
+
+ImportedHull ImportHullDialog::importedHull() const
+{
+    ImportedHull h;
+    h.name = hullName();
+    if (h.name.isEmpty())
+        h.name = isGenerated() ? m_kind->currentData().toString()
+                               : QFileInfo(m_file->text()).completeBaseName();
+    h.sourceFile = isGenerated() ? QString() : QFileInfo(m_file->text()).absoluteFilePath();
+    h.raw = m_raw;
+    h.raw.name = h.name.toStdString();
+    h.scale = scale();
+    h.offset = offset();
+    h.rotationDeg = rotationDeg();
+    h.generator = generatorText();
+    h.mesh = transformedMesh(h.raw, h.scale, h.offset, h.rotationDeg);
+    return h;
 }
 
 void ImportHullDialog::updatePreview()

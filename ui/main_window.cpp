@@ -10,6 +10,7 @@
 #include "polar_view.h"
 #include "study_document.h"
 #include "study_scene.h"
+#include "vessel_editor.h"
 
 #include "base/error.h"
 #include "base/library_versions.h"
@@ -307,6 +308,7 @@ void MainWindow::buildMenus()
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Davit"), this, &MainWindow::showAbout);
     addResultsMenus();
+    addEditorMenus();
 }
 
 void MainWindow::buildDocks()
@@ -357,10 +359,24 @@ void MainWindow::buildEditors()
     vl->addWidget(m_vesselsText);
     auto* chooseShip = new QPushButton(tr("Choose ship vessel file…"), vessels);
     auto* chooseBoat = new QPushButton(tr("Choose boat vessel file…"), vessels);
-    auto* import = new QPushButton(tr("Import hull for inspection…"), vessels);
+    auto* import = new QPushButton(tr("Import or generate hull for inspection…"), vessels);
+    auto* editShip = new QPushButton(tr("Ship properties…"), vessels);
+    editShip->setObjectName(QStringLiteral("editShipButton"));
+    auto* editBoat = new QPushButton(tr("Boat properties…"), vessels);
+    editBoat->setObjectName(QStringLiteral("editBoatButton"));
+    vl->addWidget(editShip);
+    vl->addWidget(editBoat);
     vl->addWidget(chooseShip);
     vl->addWidget(chooseBoat);
     vl->addWidget(import);
+    connect(editShip, &QPushButton::clicked, this, [this] { showVesselEditor(0); });
+    connect(editBoat, &QPushButton::clicked, this, [this] { showVesselEditor(1); });
+    // Double-click a vessel in the study tree: its properties editor.
+    connect(m_tree, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) {
+        const int role = item ? item->data(0, Qt::UserRole + 2).toInt() : 0;
+        if (role > 0)
+            showVesselEditor(role - 1);
+    });
     vl->addStretch(1);
     auto chooseVessel = [this](bool ship) {
         const QString f = QFileDialog::getOpenFileName(this, tr("Vessel file"), QString(),
@@ -591,8 +607,19 @@ void MainWindow::refreshTree()
         return it;
     };
     QTreeWidgetItem* v = add(nullptr, tr("Vessels"), kPageVessels);
-    add(v, tr("Ship: %1").arg(QString::fromStdString(s.ship.filename().string())), kPageVessels);
-    add(v, tr("Boat: %1").arg(QString::fromStdString(s.boat.filename().string())), kPageVessels);
+    const QString edited = tr(" (edited)");
+    add(v,
+        tr("Ship: %1%2")
+            .arg(QString::fromStdString(s.ship.filename().string()),
+                 m_doc->isVesselEdited(VesselRole::Ship) ? edited : QString()),
+        kPageVessels)
+        ->setData(0, Qt::UserRole + 2, 1); // vessel role + 1: double-click edits it
+    add(v,
+        tr("Boat: %1%2")
+            .arg(QString::fromStdString(s.boat.filename().string()),
+                 m_doc->isVesselEdited(VesselRole::Boat) ? edited : QString()),
+        kPageVessels)
+        ->setData(0, Qt::UserRole + 2, 2);
     for (const ImportedHull& h : m_doc->importedHulls())
         add(v, tr("Imported: %1 (%2 panels)").arg(h.name).arg(h.mesh.nPanels()), kPageVessels);
     add(nullptr,
@@ -738,11 +765,56 @@ void MainWindow::importHull()
     ImportHullDialog dlg(this);
     if (dlg.exec() != QDialog::Accepted || !dlg.hasMesh())
         return;
-    ImportedHull h;
-    h.sourceFile = dlg.filePath();
-    h.name = QFileInfo(h.sourceFile).completeBaseName();
-    h.mesh = dlg.mesh();
-    m_doc->addImportedHull(std::move(h));
+    m_doc->addImportedHull(dlg.importedHull()); // file or generator, with its transform
+}
+
+void MainWindow::addEditorMenus()
+{
+    for (QAction* a : menuBar()->actions()) {
+        if (a->menu() && a->text() == tr("&Edit")) {
+            QMenu* edit = a->menu();
+            edit->addSeparator();
+            edit->addAction(tr("&Ship properties…"), this, [this] { showVesselEditor(0); });
+            edit->addAction(tr("&Boat properties…"), this, [this] { showVesselEditor(1); });
+            return;
+        }
+    }
+}
+
+VesselEditor* MainWindow::vesselEditor()
+{
+    if (!m_vesselEditor) {
+        m_vesselWindow = new QWidget(this, Qt::Window);
+        m_vesselWindow->setObjectName(QStringLiteral("vesselWindow"));
+        m_vesselWindow->setWindowTitle(tr("Vessel properties — Davit"));
+        auto* l = new QVBoxLayout(m_vesselWindow);
+        m_vesselEditor = new VesselEditor(m_doc, m_vesselWindow);
+        l->addWidget(m_vesselEditor);
+        // Undo, redo and save from this window too (the study's one undo stack).
+        auto* bar = new QToolBar(m_vesselWindow);
+        QAction* undo = m_doc->undoStack()->createUndoAction(m_vesselWindow, tr("Undo"));
+        undo->setShortcut(QKeySequence::Undo);
+        QAction* redo = m_doc->undoStack()->createRedoAction(m_vesselWindow, tr("Redo"));
+        redo->setShortcut(QKeySequence::Redo);
+        bar->addAction(undo);
+        bar->addAction(redo);
+        bar->addSeparator();
+        bar->addAction(tr("Save study (writes the edited vessels)"), QKeySequence::Save, this,
+                       &MainWindow::save);
+        bar->addAction(tr("Close"), m_vesselWindow, &QWidget::close);
+        l->insertWidget(0, bar);
+        m_vesselWindow->resize(1100, 640);
+    }
+    return m_vesselEditor;
+}
+
+void MainWindow::showVesselEditor(int role)
+{
+    VesselEditor* e = vesselEditor();
+    e->setRole(role == 0 ? VesselRole::Ship : VesselRole::Boat);
+    m_vesselWindow->show();
+    m_vesselWindow->raise();
+    m_vesselWindow->activateWindow();
 }
 
 void MainWindow::trackTask(BackgroundTask* task, bool showProgress)

@@ -37,6 +37,7 @@ class LineChartView;
 class BackgroundTask;
 class LimitsEditor;
 class CacheView;
+class VesselEditor;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -57,6 +58,12 @@ public:
 
     /// Edits used by the editors (and tests): each is one undoable step.
     void setGap(double gapM);
+
+    // ---- vessel properties editor ----
+    /// The vessel properties editor (in its own window; created on first use).
+    VesselEditor* vesselEditor();
+    /// Shows the vessel properties editor for the ship (role 0) or the boat (role 1).
+    void showVesselEditor(int role);
 
     // ---- results (polar plots, cell charts, export, limits, cache) ----
     /// The last finished run (kept up to date by what-if recomputes); null before a run.
@@ -112,6 +119,8 @@ private:
     /// Adds the Tools menu (Cache…, Operator limits) and the limits dock; wires the what-if
     /// recompute to study edits. Called once from buildMenus.
     void addResultsMenus();
+    /// Adds Edit > Ship/Boat vessel properties… Called once from buildMenus.
+    void addEditorMenus();
     /// After a study edit: limits only -> grids and operability redrawn at once (no solve);
     /// sea state / statistic -> recomputeStatistics() in the background (no panel solve);
     /// anything else -> the results are marked out of date.
@@ -167,6 +176,8 @@ private:
     LimitsEditor* m_limitsEditor = nullptr;
     BackgroundTask* m_recomputeTask = nullptr;
     QTimer* m_whatIfTimer = nullptr;
+    VesselEditor* m_vesselEditor = nullptr;
+    QWidget* m_vesselWindow = nullptr;
     QString m_whatIfNote; ///< how the shown results were last updated
 };
 

@@ -1,0 +1,451 @@
+// Widget tests of the study editors on the offscreen platform: the vessel properties editor
+// (mass and r44 edits undo and round-trip through save and reopen; a negative mass shows the
+// core's error text and changes nothing; appendage and point tables; roll-period tuning) and
+// the import dialog's generators (a generated box is kept by the study across save/reopen).
+//
+// Reference values: the demo RHIB (resources/vessels/rhib.json): mass 7242 kg, r44 0.9357 m,
+// the radius `davit-cli vessel tune --by gyradius` found for its 2.4 s natural roll period
+// (commit f467598); every other expected value is an identity (what was typed or generated).
+
+#include "import_hull_dialog.h"
+#include "main_window.h"
+#include "study_document.h"
+#include "vessel_editor.h"
+
+#include "base/error.h"
+#include "base/paths.h"
+#include "hydro/bem/solver.h"
+#include "mesh/generators.h"
+#include "motion/vessel.h"
+#include "motion/vessel_hydro.h"
+#include "motion/vessel_model.h"
+#include "study/study.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+
+#include <filesystem>
+
+using namespace davit::ui;
+namespace fs = std::filesystem;
+
+namespace {
+
+QByteArray fileBytes(const fs::path& p)
+{
+    QFile f(QString::fromStdString(p.string()));
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+double fieldValue(VesselEditor* e, const char* name)
+{
+    auto* le = e->findChild<QLineEdit*>(QLatin1String(name));
+    return le ? le->text().toDouble() : std::nan("");
+}
+
+fs::path canonicalPath(const fs::path& p)
+{
+    return fs::weakly_canonical(p);
+}
+
+/// A WAMIT .gdf of a closed unit cube (6 quads, outward normals).
+QByteArray cubeGdf()
+{
+    return "cube\n1.0 9.80665\n0 0\n6\n"
+           "0 0 -0.5\n0 1 -0.5\n1 1 -0.5\n1 0 -0.5\n"
+           "0 0 0.5\n1 0 0.5\n1 1 0.5\n0 1 0.5\n"
+           "0 0 -0.5\n1 0 -0.5\n1 0 0.5\n0 0 0.5\n"
+           "0 1 -0.5\n0 1 0.5\n1 1 0.5\n1 1 -0.5\n"
+           "0 0 -0.5\n0 0 0.5\n0 1 0.5\n0 1 -0.5\n"
+           "1 0 -0.5\n1 1 -0.5\n1 1 0.5\n1 0 0.5\n";
+}
+
+} // namespace
+
+class TestEditors : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void vesselEditUndoSaveReopen();
+    void negativeMassRefused();
+    void appendagesAndPoints();
+    void generatedBoxRoundTrips();
+    void fileHullRoundTripsWithTransform();
+    void tuneRollByGyradius();
+};
+
+void TestEditors::initTestCase()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("DavitTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("test_editors"));
+}
+
+void TestEditors::vesselEditUndoSaveReopen()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    const fs::path bundled = doc->study().boat;
+    const QByteArray bundledBytes = fileBytes(bundled);
+    const davit::Vessel original = doc->vessel(VesselRole::Boat);
+    QCOMPARE(original.mass, 7242.0);
+    QCOMPARE(original.radiiOfGyration->x(), 0.9357);
+
+    w.showVesselEditor(1);
+    VesselEditor* e = w.vesselEditor();
+    QCOMPARE(e->role(), VesselRole::Boat);
+    QCOMPARE(fieldValue(e, "vesselMass"), 7242.0);
+
+    // Two edits, typed as a user would: two undo steps.
+    const int steps0 = doc->undoStack()->count();
+    QVERIFY2(e->setFieldText(QStringLiteral("vesselMass"), QStringLiteral("7500")),
+             qPrintable(e->errorText()));
+    QVERIFY2(e->setFieldText(QStringLiteral("vesselR44"), QStringLiteral("1.05")),
+             qPrintable(e->errorText()));
+    QCOMPARE(doc->undoStack()->count(), steps0 + 2);
+    QCOMPARE(doc->vessel(VesselRole::Boat).mass, 7500.0);
+    QCOMPARE(doc->vessel(VesselRole::Boat).radiiOfGyration->x(), 1.05);
+    QVERIFY(doc->isVesselEdited(VesselRole::Boat));
+    QVERIFY(!doc->isVesselEdited(VesselRole::Ship));
+    QVERIFY(doc->isModified());
+    QCOMPARE(fileBytes(bundled), bundledBytes); // nothing written before saving
+
+    // Undo restores exactly, and the editor follows.
+    doc->undoStack()->undo();
+    QCOMPARE(doc->vessel(VesselRole::Boat).radiiOfGyration->x(), 0.9357);
+    QCOMPARE(fieldValue(e, "vesselR44"), 0.9357);
+    QCOMPARE(doc->vessel(VesselRole::Boat).mass, 7500.0);
+    doc->undoStack()->undo();
+    QCOMPARE(davit::vesselToJson(doc->vessel(VesselRole::Boat)), davit::vesselToJson(original));
+    QCOMPARE(fieldValue(e, "vesselMass"), 7242.0);
+    QVERIFY(!doc->isVesselEdited(VesselRole::Boat));
+    doc->undoStack()->redo();
+    doc->undoStack()->redo();
+    QCOMPARE(doc->vessel(VesselRole::Boat).mass, 7500.0);
+    QCOMPARE(doc->vessel(VesselRole::Boat).radiiOfGyration->x(), 1.05);
+
+    // Save: the bundled vessel is copied next to the study (resources untouched).
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("edited.davit"));
+    doc->save(path);
+    QVERIFY(!doc->isModified());
+    const fs::path copy = fs::path(dir.path().toStdString()) / "edited-rhib.json";
+    QVERIFY(fs::exists(copy));
+    QCOMPARE(canonicalPath(doc->study().boat), canonicalPath(copy));
+    QCOMPARE(fileBytes(bundled), bundledBytes);
+    QCOMPARE(canonicalPath(doc->study().ship), canonicalPath(original.baseDir / "frigate.json"));
+
+    // Reopen: the study refers to the copy, which holds the edits and the same hull.
+    StudyDocument reopened;
+    reopened.open(path);
+    QCOMPARE(canonicalPath(reopened.study().boat), canonicalPath(copy));
+    davit::Vessel back = reopened.vessel(VesselRole::Boat);
+    QCOMPARE(back.mass, 7500.0);
+    QCOMPARE(back.radiiOfGyration->x(), 1.05);
+    QCOMPARE(canonicalPath(back.hullPath()), canonicalPath(original.hullPath()));
+    davit::Vessel expected = original;
+    expected.mass = 7500.0;
+    expected.radiiOfGyration->x() = 1.05;
+    expected.hullFile = back.hullFile;
+    QCOMPARE(davit::vesselToJson(back), davit::vesselToJson(expected));
+    QVERIFY(!reopened.isVesselEdited(VesselRole::Boat));
+
+    // The copy is the study's own now: a further edit is saved in place.
+    QVERIFY(e->setFieldText(QStringLiteral("vesselMass"), QStringLiteral("8000")));
+    doc->save();
+    QCOMPARE(davit::readVessel(copy).mass, 8000.0);
+    // Undo after saving: the definition in memory differs from the file again.
+    doc->undoStack()->undo();
+    QCOMPARE(doc->vessel(VesselRole::Boat).mass, 7500.0);
+    QVERIFY(doc->isVesselEdited(VesselRole::Boat));
+    QVERIFY(doc->isModified());
+    // The pipeline's view of unsaved edits: a temporary vessel file with the absolute hull.
+    const davit::Study eff = doc->effectiveStudy();
+    QCOMPARE(davit::readVessel(eff.boat).mass, 7500.0);
+    QCOMPARE(canonicalPath(davit::readVessel(eff.boat).hullPath()),
+             canonicalPath(original.hullPath()));
+    QCOMPARE(eff.ship, doc->study().ship);
+    QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::negativeMassRefused()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    w.showVesselEditor(1);
+    VesselEditor* e = w.vesselEditor();
+    const std::string before = davit::vesselToJson(doc->vessel(VesselRole::Boat));
+    const int steps = doc->undoStack()->count();
+
+    // The core's own text for this mistake.
+    QString coreText;
+    try {
+        davit::Vessel v = doc->vessel(VesselRole::Boat);
+        v.mass = -5.0;
+        StudyDocument::checkedVessel(v, doc->study().boat.filename().string());
+    } catch (const davit::InputError& ex) {
+        coreText = QString::fromUtf8(ex.what());
+    }
+    QVERIFY(coreText.contains(QStringLiteral("mass")));
+
+    QVERIFY(!e->setFieldText(QStringLiteral("vesselMass"), QStringLiteral("-5")));
+    QCOMPARE(e->errorText(), coreText);
+    QVERIFY(e->findChild<QLabel*>(QStringLiteral("vesselError"))->isVisibleTo(e));
+    QCOMPARE(davit::vesselToJson(doc->vessel(VesselRole::Boat)), before);
+    QCOMPARE(doc->undoStack()->count(), steps);
+    QVERIFY(!doc->isVesselEdited(VesselRole::Boat));
+    QVERIFY(!doc->isModified());
+    QCOMPARE(fieldValue(e, "vesselMass"), 7242.0); // the field shows the vessel's value again
+
+    // Not a number: refused with its own message; a good value clears the error.
+    QVERIFY(!e->setFieldText(QStringLiteral("vesselZG"), QStringLiteral("abc")));
+    QVERIFY(e->errorText().contains(QStringLiteral("not a number")));
+    QVERIFY(e->setFieldText(QStringLiteral("vesselZG"), QStringLiteral("0.2")));
+    QVERIFY(e->errorText().isEmpty());
+    QCOMPARE(doc->vessel(VesselRole::Boat).centreOfGravity.z(), 0.2);
+    QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::appendagesAndPoints()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    w.showVesselEditor(1);
+    VesselEditor* e = w.vesselEditor();
+    auto* table = e->findChild<QTableWidget*>(QStringLiteral("vesselAppendages"));
+    auto* kind = e->findChild<QComboBox*>(QStringLiteral("vesselAppendageKind"));
+    auto* add = e->findChild<QPushButton*>(QStringLiteral("vesselAddAppendage"));
+    QVERIFY(table && kind && add);
+    const int rows0 = table->rowCount(); // the RHIB's two propellers
+    QCOMPARE(rows0, 2);
+
+    kind->setCurrentIndex(0); // bilge keel pair
+    add->click();
+    QVERIFY2(e->errorText().isEmpty(), qPrintable(e->errorText()));
+    QCOMPARE(table->rowCount(), rows0 + 1);
+    QCOMPARE(doc->vessel(VesselRole::Boat).appendages.bilgeKeels.size(), std::size_t(1));
+    // Row 0 is the keel (keels are listed first): length column 1, z column 5.
+    table->item(0, 1)->setText(QStringLiteral("3.5"));
+    table->item(0, 5)->setText(QStringLiteral("-0.55"));
+    const davit::BilgeKeel k = doc->vessel(VesselRole::Boat).appendages.bilgeKeels.at(0);
+    QCOMPARE(k.length, 3.5);
+    QCOMPARE(k.position.z(), -0.55);
+    // A negative breadth is refused by the vessel reader's check.
+    table->item(0, 2)->setText(QStringLiteral("-1"));
+    QVERIFY(e->errorText().contains(QStringLiteral("breadth")));
+    QVERIFY(doc->vessel(VesselRole::Boat).appendages.bilgeKeels.at(0).breadth > 0.0);
+    // A second skeg is refused; one is fine.
+    kind->setCurrentIndex(1);
+    add->click();
+    QVERIFY(doc->vessel(VesselRole::Boat).appendages.skeg.has_value());
+    add->click();
+    QVERIFY(e->errorText().contains(QStringLiteral("skeg")));
+
+    // Points: rename and move; undo restores.
+    auto* points = e->findChild<QTableWidget*>(QStringLiteral("vesselPoints"));
+    QVERIFY(points);
+    int row = -1;
+    for (int r = 0; r < points->rowCount(); ++r)
+        if (points->item(r, 0)->text() == QStringLiteral("console"))
+            row = r;
+    QVERIFY(row >= 0);
+    points->item(row, 0)->setText(QStringLiteral("helm"));
+    QVERIFY(doc->vessel(VesselRole::Boat).points.count("helm"));
+    QVERIFY(!doc->vessel(VesselRole::Boat).points.count("console"));
+    for (int r = 0; r < points->rowCount(); ++r)
+        if (points->item(r, 0)->text() == QStringLiteral("helm"))
+            row = r;
+    points->item(row, 1)->setText(QStringLiteral("0.75"));
+    QCOMPARE(doc->vessel(VesselRole::Boat).points.at("helm").x(), 0.75);
+    doc->undoStack()->undo(); // move
+    doc->undoStack()->undo(); // rename
+    QVERIFY(doc->vessel(VesselRole::Boat).points.count("console"));
+    QCOMPARE(doc->vessel(VesselRole::Boat).points.at("console").x(), 0.5);
+    QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::generatedBoxRoundTrips()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    const std::string studyBefore = davit::studyToJson(doc->study());
+    const QMap<QString, double> params{{QStringLiteral("length"), 10.0},
+                                       {QStringLiteral("beam"), 4.0},
+                                       {QStringLiteral("draft"), 2.0},
+                                       {QStringLiteral("freeboard"), 1.0},
+                                       {QStringLiteral("panels"), 240.0}};
+    const int expectedPanels = davit::makeBox(10.0, 4.0, 2.0, 1.0, 240).nPanels();
+    QVERIFY(expectedPanels > 0);
+
+    // Through File > Import Hull as a user: generator "box", an offset, OK.
+    bool driven = false;
+    QString failure;
+    QTimer::singleShot(0, this, [&] {
+        auto* dlg = qobject_cast<ImportHullDialog*>(QApplication::activeModalWidget());
+        if (!dlg) {
+            failure = QStringLiteral("no modal import dialog");
+            return;
+        }
+        QSignalSpy done(dlg, &ImportHullDialog::loadFinished);
+        dlg->generate(QStringLiteral("box"), params);
+        if (!done.wait(20000) || !done.last().first().toBool()) {
+            failure = QStringLiteral("generation failed: ") + dlg->errorText();
+            dlg->reject();
+            return;
+        }
+        dlg->setTransform(1.0, Eigen::Vector3d(0.0, -30.0, 0.0), Eigen::Vector3d(0, 0, 0));
+        driven = true;
+        dlg->accept();
+    });
+    w.importHull();
+    QVERIFY2(driven, qPrintable(failure));
+    QCOMPARE(doc->importedHulls().size(), std::size_t(1));
+    const ImportedHull h = doc->importedHulls().front();
+    QCOMPARE(h.mesh.nPanels(), expectedPanels);
+    QVERIFY(h.sourceFile.isEmpty()); // not written until saved
+    QVERIFY(h.generator.startsWith(QStringLiteral("box: length 10 m")));
+    const auto [lo, hi] = h.mesh.bounds();
+    QVERIFY((lo - Eigen::Vector3d(-5, -32, -2)).norm() < 1e-12); // box centred, moved 30 m
+    QVERIFY((hi - Eigen::Vector3d(5, -28, 1)).norm() < 1e-12);
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("withbox.davit"));
+    doc->save(path);
+    const QString gdf = dir.filePath(QStringLiteral("withbox-box.gdf"));
+    QVERIFY(QFile::exists(gdf));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("withbox.davit"))));
+
+    // Reopen: the same hull, transform and description; the core (CLI) reads the study as
+    // before (the extra key is ignored by it).
+    StudyDocument again;
+    again.open(path);
+    QCOMPARE(again.importedHulls().size(), std::size_t(1));
+    const ImportedHull b = again.importedHulls().front();
+    QCOMPARE(b.mesh.nPanels(), expectedPanels);
+    QCOMPARE(b.name, QStringLiteral("box"));
+    QCOMPARE(b.generator, h.generator);
+    QCOMPARE(QFileInfo(b.sourceFile).canonicalFilePath(), QFileInfo(gdf).canonicalFilePath());
+    const auto [lo2, hi2] = b.mesh.bounds();
+    QVERIFY((lo2 - lo).norm() < 1e-12); // .gdf written with 17 significant digits
+    QVERIFY((hi2 - hi).norm() < 1e-12);
+    QCOMPARE(b.offset, Eigen::Vector3d(0.0, -30.0, 0.0));
+    QCOMPARE(davit::studyToJson(davit::readStudy(path.toStdString())), studyBefore);
+
+    // Saving again does not duplicate the hull file.
+    again.save();
+    StudyDocument third;
+    third.open(path);
+    QCOMPARE(third.importedHulls().size(), std::size_t(1));
+    QCOMPARE(QDir(dir.path()).entryList({QStringLiteral("*.gdf")}).size(), 1);
+    QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::fileHullRoundTripsWithTransform()
+{
+    QTemporaryDir dir;
+    const QString cube = dir.filePath(QStringLiteral("cube.gdf"));
+    {
+        QFile f(cube);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(cubeGdf());
+    }
+    ImportHullDialog dlg;
+    QSignalSpy done(&dlg, &ImportHullDialog::loadFinished);
+    dlg.load(cube);
+    QVERIFY(done.wait(10000));
+    QVERIFY(done.first().first().toBool());
+    QVERIFY(!dlg.isGenerated());
+    dlg.setTransform(2.0, Eigen::Vector3d(10, 0, -1), Eigen::Vector3d(0, 0, 90));
+    StudyDocument doc;
+    doc.reset(davit::readStudy(davit::demoStudyPath()), {});
+    doc.addImportedHull(dlg.importedHull());
+    const QString path = dir.filePath(QStringLiteral("cube-study.davit"));
+    doc.save(path);
+    StudyDocument again;
+    again.open(path);
+    QCOMPARE(again.importedHulls().size(), std::size_t(1));
+    const ImportedHull h = again.importedHulls().front();
+    // The study refers to the original file (no copy) with the transform:
+    // x' = R(yaw 90°) (2 x) + (10, 0, -1) of the unit cube -> corners exactly as below.
+    QCOMPARE(QFileInfo(h.sourceFile).canonicalFilePath(), QFileInfo(cube).canonicalFilePath());
+    QCOMPARE(h.scale, 2.0);
+    const auto [lo, hi] = h.mesh.bounds();
+    QVERIFY((lo - Eigen::Vector3d(8, 0, -2)).norm() < 1e-12);
+    QVERIFY((hi - Eigen::Vector3d(10, 2, 0)).norm() < 1e-12);
+    QCOMPARE(QDir(dir.path()).entryList({QStringLiteral("*.gdf")}).size(), 1);
+
+    // A missing hull file: the study still opens; the entry is kept (not dropped on save).
+    QVERIFY(QFile::remove(cube));
+    StudyDocument missing;
+    missing.open(path);
+    QCOMPARE(missing.importedHulls().size(), std::size_t(1));
+    QCOMPARE(missing.importedHulls().front().mesh.nPanels(), 0);
+    missing.save();
+    StudyDocument kept;
+    kept.open(path);
+    QCOMPARE(kept.importedHulls().size(), std::size_t(1));
+}
+
+void TestEditors::tuneRollByGyradius()
+{
+    // The editor's Tune must be the core path of `davit-cli vessel tune --by gyradius`
+    // (app/cli/cmd_vessel.cpp): checked as an identity against the same core calls made here.
+    // The RHIB's r44 = 0.9357 m in rhib.json was tuned that way to its 2.4 s target; the
+    // result depends slightly on the starting r44 because the panel-method frequencies
+    // bracket the natural periods computed from it (naturalPeriodOmegas) and A44 is
+    // interpolated between them: `davit-cli vessel tune` from r44 = 1.2 m gives 0.935751 m,
+    // from 0.9357 m gives 0.935665 m (measured, 8.6e-5 apart), hence 2e-4 below.
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    w.showVesselEditor(1);
+    VesselEditor* e = w.vesselEditor();
+    QVERIFY(e->setFieldText(QStringLiteral("vesselR44"), QStringLiteral("1.2"))); // detune
+    const davit::Vessel detuned = doc->vessel(VesselRole::Boat);
+    auto* by = e->findChild<QComboBox*>(QStringLiteral("vesselTuneBy"));
+    by->setCurrentIndex(1);
+    QCOMPARE(e->findChild<QLineEdit*>(QStringLiteral("vesselTargetRoll"))->text(),
+             QStringLiteral("2.4"));
+    QSignalSpy finished(e, &VesselEditor::tuneFinished);
+    e->tune();
+    QVERIFY(e->isTuning());
+    QVERIFY(finished.wait(150000));
+    QVERIFY2(finished.first().first().toBool(), qPrintable(e->errorText()));
+    const double r44 = doc->vessel(VesselRole::Boat).radiiOfGyration->x();
+    QVERIFY(e->tuneResultText().contains(QStringLiteral("2.4000 s")));
+
+    // The same computation through the core directly.
+    davit::Vessel v = detuned;
+    const davit::PreparedVessel prepared = davit::prepareVessel(v, 1025.0, 9.80665);
+    davit::HydroOptions o;
+    o.omegas = davit::naturalPeriodOmegas(v, prepared, 9.80665);
+    o.headings = {0.0};
+    davit::Feedback quiet;
+    const davit::HydroDatabase db = davit::solveHydro(
+        {davit::HydroBody{v.name, prepared.bem, Eigen::Vector3d::Zero(), 0.0}}, o, quiet);
+    const davit::RollTuningResult r = davit::tuneRollPeriod(
+        v, prepared.buoyancy, db, 0, 2.4, davit::RollTuning::RollRadiusOfGyration);
+    QVERIFY2(std::abs(r44 - r.value) <= 1e-12 * r.value,
+             qPrintable(QStringLiteral("%1 vs %2").arg(r44, 0, 'g', 17).arg(r.value, 0, 'g', 17)));
+    QVERIFY(std::abs(r.period - 2.4) <= 1e-6); // the tuner's own tolerance
+    QVERIFY2(std::abs(r44 - 0.9357) <= 2e-4, qPrintable(QString::number(r44, 'g', 10)));
+
+    // One undo step restores the detuned value.
+    doc->undoStack()->undo();
+    QCOMPARE(doc->vessel(VesselRole::Boat).radiiOfGyration->x(), 1.2);
+    QVERIFY(w.waitIdle(60000));
+}
+
+QTEST_MAIN(TestEditors)
+#include "test_editors.moc"
