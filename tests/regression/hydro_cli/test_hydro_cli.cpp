@@ -194,6 +194,52 @@ private slots:
         fs::remove_all(dir);
     }
 
+    void gapDampingPair()
+    {
+        // Two hemispheres 0.4 m apart with the damping lid: the run records ε and the number of
+        // lid panels, and the damped run differs from the undamped one (the lid is used).
+        double b22[2] = {0, 0};
+        for (int pass = 0; pass < 2; ++pass) {
+            const fs::path dir = outDir(pass ? "gap1" : "gap0");
+            QStringList args = {"hydro",
+                                "hemisphere:radius=1",
+                                "--panels",
+                                "120",
+                                "hemisphere:radius=1",
+                                "--panels",
+                                "120",
+                                "--at",
+                                "0,2.4,0",
+                                "--omega",
+                                "2.5",
+                                "--headings",
+                                "90",
+                                "--out",
+                                q(dir),
+                                "--quiet"};
+            if (pass)
+                args << "--gap-damping"
+                     << "0.05";
+            const Run r = runCli(args);
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            QFile f(q(dir / "run.json"));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QJsonObject settings =
+                QJsonDocument::fromJson(f.readAll()).object().value("settings").toObject();
+            if (pass) {
+                QCOMPARE(settings.value("gap_damping").toString(), QString("0.05"));
+                QVERIFY(settings.value("gap_lid_panels").toString().toInt() > 0);
+            } else {
+                QVERIFY(!settings.contains("gap_damping"));
+            }
+            const HydroDatabase db = readHydroCsv(dir);
+            requireComplete(db, 1, 12, 1);
+            b22[pass] = db.frequencies[0].damping(1, 1);
+            fs::remove_all(dir);
+        }
+        QVERIFY(std::abs(b22[1] - b22[0]) > 1e-6 * std::abs(b22[0]));
+    }
+
     void badInputExitsOneWithOneLine()
     {
         const fs::path dir = outDir("bad");
@@ -206,6 +252,8 @@ private slots:
             {"hydro", "hemisphere:radius=-2", "--omega", "1", "--out", q(dir)},
             {"hydro", "hemisphere", "hemisphere", "--at", "1,0,0", "--omega", "1", "--out",
              q(dir)}, // overlapping bodies
+            {"hydro", "hemisphere", "--omega", "1", "--gap-damping", "2", "--out", q(dir)},
+            {"hydro", "hemisphere", "--omega", "1", "--gap-damping", "-0.1", "--out", q(dir)},
         };
         for (const auto& args : cases) {
             const Run r = runCli(args);
