@@ -3,12 +3,16 @@
 #include "study_document.h"
 
 #include "ops/lar_parameters.h"
+#include "study/pipeline.h"
 
 #include <QDoubleSpinBox>
+#include <QFormLayout>
 #include <QGridLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace davit::ui {
 
@@ -143,6 +147,132 @@ void LimitsEditor::refresh()
         r.source->setText(fromStudy ? tr("study")
                                     : tr("default: %1").arg(source.left(24) + QStringLiteral("…")));
         r.reset->setEnabled(fromStudy);
+    }
+    m_refreshing = false;
+}
+
+namespace {
+
+QDoubleSpinBox* omegaSpin(QWidget* parent, const char* name, double lo, double hi, double step)
+{
+    auto* b = new QDoubleSpinBox(parent);
+    b->setObjectName(QString::fromLatin1(name));
+    b->setRange(lo, hi);
+    b->setDecimals(3);
+    b->setSingleStep(step);
+    b->setSuffix(QStringLiteral(" rad/s"));
+    b->setKeyboardTracking(false);
+    return b;
+}
+
+} // namespace
+
+FrequencyGridEditor::FrequencyGridEditor(StudyDocument* doc, QWidget* parent)
+    : QWidget(parent), m_doc(doc)
+{
+    setObjectName(QStringLiteral("frequencyGridEditor"));
+    auto* f = new QFormLayout(this);
+    m_from = omegaSpin(this, "omegaFrom", 0.01, 10, 0.05);
+    m_to = omegaSpin(this, "omegaTo", 0.01, 10, 0.05);
+    m_step = omegaSpin(this, "omegaStep", 0.005, 5, 0.01);
+    m_eMax = omegaSpin(this, "omegaEMax", 0.2, 10, 0.1);
+    m_eStep = omegaSpin(this, "omegaEStep", 0.005, 1, 0.01);
+    m_from->setToolTip(tr("Lowest wave (absolute) frequency of the statistics"));
+    m_eMax->setToolTip(tr("Highest encounter frequency solved by the panel method"));
+    m_summary = new QLabel(this);
+    m_summary->setWordWrap(true);
+    f->addRow(tr("Wave frequencies ω from"), m_from);
+    f->addRow(tr("to"), m_to);
+    f->addRow(tr("step"), m_step);
+    f->addRow(tr("Panel method ω_e up to"), m_eMax);
+    f->addRow(tr("step"), m_eStep);
+    f->addRow(m_summary);
+    auto wave = [this] {
+        if (!m_refreshing)
+            setWaveFrequencies(m_from->value(), m_to->value(), m_step->value());
+    };
+    for (QDoubleSpinBox* b : {m_from, m_to, m_step})
+        connect(b, &QDoubleSpinBox::valueChanged, this, wave);
+    auto panel = [this] {
+        if (!m_refreshing)
+            setPanelFrequencies(m_eMax->value(), m_eStep->value());
+    };
+    for (QDoubleSpinBox* b : {m_eMax, m_eStep})
+        connect(b, &QDoubleSpinBox::valueChanged, this, panel);
+    connect(m_doc, &StudyDocument::changed, this, &FrequencyGridEditor::refresh);
+    refresh();
+}
+
+bool FrequencyGridEditor::tryEdit(const QString& text, const QString& field,
+                                  const std::function<void(Study&)>& change)
+{
+    if (!m_doc->hasStudy())
+        return false;
+    try {
+        m_doc->edit(text, field, change);
+        return true;
+    } catch (const std::exception& e) {
+        emit editRejected(QString::fromUtf8(e.what()));
+        refresh();
+        return false;
+    }
+}
+
+bool FrequencyGridEditor::setWaveFrequencies(double from, double to, double step)
+{
+    std::vector<double> w;
+    if (step > 0 && to >= from) {
+        const int n = static_cast<int>(std::floor((to - from) / step + 0.5));
+        for (int i = 0; i <= n; ++i)
+            w.push_back(std::round((from + i * step) * 1e9) / 1e9); // no 0.30000000000000004
+    }
+    return tryEdit(tr("Change wave frequencies"), QStringLiteral("omegas"),
+                   [w](Study& s) { s.omegas = w; }); // empty: refused by validate()
+}
+
+bool FrequencyGridEditor::setPanelFrequencies(double omegaEMax, double step)
+{
+    return tryEdit(tr("Change panel-method frequencies"), QStringLiteral("hydro.omegas"),
+                   [omegaEMax, step](Study& s) {
+                       s.hydro.omegaEMax = omegaEMax;
+                       s.hydro.omegaEStep = step;
+                   });
+}
+
+QString FrequencyGridEditor::summaryText() const
+{
+    return m_summary->text();
+}
+
+void FrequencyGridEditor::refresh()
+{
+    m_refreshing = true;
+    setEnabled(m_doc->hasStudy());
+    if (m_doc->hasStudy() && !m_doc->study().omegas.empty()) {
+        const Study& s = m_doc->study();
+        const std::vector<double>& w = s.omegas;
+        m_from->setValue(w.front());
+        m_to->setValue(w.back());
+        bool uniform = true;
+        if (w.size() > 1) {
+            const double h = w[1] - w[0];
+            m_step->setValue(h);
+            for (std::size_t i = 2; i < w.size(); ++i)
+                uniform = uniform && std::abs(w[i] - w[i - 1] - h) <= 1e-6 * h;
+        }
+        m_eMax->setValue(s.hydro.omegaEMax);
+        m_eStep->setValue(s.hydro.omegaEStep);
+        const std::vector<double> hydro = hydroFrequencyGrid(s);
+        m_summary->setText(
+            tr("%1 wave frequencies %2–%3 rad/s%4; panel method at %5 frequencies up to %6 "
+               "rad/s. A change here needs a new run (panel solutions already in the cache "
+               "are reused).")
+                .arg(w.size())
+                .arg(w.front(), 0, 'g', 4)
+                .arg(w.back(), 0, 'g', 4)
+                .arg(uniform ? QString() : tr(" (not uniform: editing makes it uniform)"))
+                .arg(hydro.size())
+                .arg(hydro.empty() ? 0.0 : hydro.back(), 0, 'g', 4));
     }
     m_refreshing = false;
 }

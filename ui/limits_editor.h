@@ -18,6 +18,7 @@
 
 #include <QWidget>
 
+#include <functional>
 #include <map>
 #include <string>
 
@@ -64,6 +65,40 @@ private:
     StudyDocument* m_doc;
     std::map<std::string, Row> m_rows;
     QLabel* m_header = nullptr;
+    bool m_refreshing = false;
+};
+
+/// The frequency grids of the study, which the study tree's speeds/headings page does not
+/// cover: the wave (absolute) frequencies of the statistics, Study::omegas, as from..to by step
+/// (rad/s), and the panel-method grid (hydro.omega_e_max_rad_s and its step; the solved
+/// frequencies are hydroFrequencyGrid() of core/study/pipeline.h). Each change is one
+/// undoable edit; a refused one (Study::validate) changes nothing and emits editRejected().
+/// A study whose ω list is not uniform is shown by its ends and first step; editing replaces
+/// it by the uniform grid shown.
+class FrequencyGridEditor : public QWidget {
+    Q_OBJECT
+public:
+    explicit FrequencyGridEditor(StudyDocument* doc, QWidget* parent = nullptr);
+
+    /// Study::omegas = from, from + step, ... up to `to` (within half a step), rad/s.
+    bool setWaveFrequencies(double from, double to, double step);
+    /// hydro.omegaEMax and hydro.omegaEStep, rad/s.
+    bool setPanelFrequencies(double omegaEMax, double step);
+    /// "16 wave frequencies 0.3–1.8 rad/s; panel method at 3 frequencies up to 1.8 rad/s"
+    QString summaryText() const;
+
+signals:
+    void editRejected(const QString& message);
+
+private:
+    void refresh();
+    bool tryEdit(const QString& text, const QString& field,
+                 const std::function<void(Study&)>& change);
+
+    StudyDocument* m_doc;
+    QDoubleSpinBox *m_from = nullptr, *m_to = nullptr, *m_step = nullptr;
+    QDoubleSpinBox *m_eMax = nullptr, *m_eStep = nullptr;
+    QLabel* m_summary = nullptr;
     bool m_refreshing = false;
 };
 

@@ -1141,13 +1141,23 @@ void MainWindow::addResultsMenus()
     m_statistic->setObjectName(QStringLiteral("statisticCombo"));
     m_exportConfig->setObjectName(QStringLiteral("exportConfigCombo"));
 
-    auto* dock = new QDockWidget(tr("Operator limits"), this);
+    auto* dock = new QDockWidget(tr("Operator limits and frequencies"), this);
     dock->setObjectName(QStringLiteral("limitsDock"));
     auto* scroll = new QScrollArea(dock);
     scroll->setWidgetResizable(true);
-    m_limitsEditor = new LimitsEditor(m_doc, scroll);
-    scroll->setWidget(m_limitsEditor);
+    auto* panel = new QWidget(scroll);
+    auto* pl = new QVBoxLayout(panel);
+    m_limitsEditor = new LimitsEditor(m_doc, panel);
+    m_frequencyEditor = new FrequencyGridEditor(m_doc, panel);
+    pl->addWidget(m_limitsEditor);
+    pl->addWidget(m_frequencyEditor);
+    pl->addStretch(1);
+    scroll->setWidget(panel);
     dock->setWidget(scroll);
+    connect(m_frequencyEditor, &FrequencyGridEditor::editRejected, this, [this](const QString& m) {
+        appendMessage(static_cast<int>(LogLevel::Error), m);
+        m_statusText->setText(m);
+    });
     addDockWidget(Qt::RightDockWidgetArea, dock);
     connect(m_limitsEditor, &LimitsEditor::editRejected, this, [this](const QString& m) {
         appendMessage(static_cast<int>(LogLevel::Error), m);
@@ -1190,8 +1200,13 @@ void MainWindow::updateResultsAfterEdit()
     Study a = m_results->setup.study;
     if (sameStudy(a, b)) {
         m_whatIfTimer->stop(); // e.g. undone back to what is shown
+        if (m_resultsStale) {
+            m_resultsStale = false;
+            m_polar->setInfoText(resultsInfoText());
+        }
         return;
     }
+    m_resultsStale = false;
     a.limits = b.limits;
     a.statistic = b.statistic;
     if (sameStudy(a, b)) {
@@ -1223,9 +1238,7 @@ void MainWindow::updateResultsAfterEdit()
         return;
     }
     m_whatIfTimer->stop();
-    m_whatIfNote = tr("The study changed since this run (not only the sea state or limits): the "
-                      "plots show the previous run. Study > Run updates them; panel solutions "
-                      "still valid come from the cache.");
+    m_resultsStale = true;
     m_polar->setInfoText(resultsInfoText());
 }
 
@@ -1290,6 +1303,11 @@ QString MainWindow::resultsInfoText() const
     QString text = tr("Hydrodynamics: %1.").arg(parts.join(QStringLiteral("; ")));
     if (!m_whatIfNote.isEmpty())
         text += QStringLiteral(" ") + m_whatIfNote;
+    if (m_resultsStale)
+        text += QStringLiteral(" ") +
+                tr("The study changed since this run (not only the sea state or limits): the "
+                   "plots show the previous run. Study > Run updates them; panel solutions "
+                   "still valid come from the cache.");
     return text;
 }
 

@@ -36,6 +36,7 @@ class PolarCompareWidget;
 class LineChartView;
 class BackgroundTask;
 class LimitsEditor;
+class FrequencyGridEditor;
 class CacheView;
 class VesselEditor;
 
@@ -71,6 +72,7 @@ public:
     LineChartView* raoChart() const { return m_raoChart; }
     LineChartView* spectrumChart() const { return m_spectrumChart; }
     LimitsEditor* limitsEditor() const { return m_limitsEditor; }
+    FrequencyGridEditor* frequencyEditor() const { return m_frequencyEditor; }
     /// Writes the plot of configuration `config` (0 interaction, 1 alone, 2 difference, as the
     /// export combo) to path (.png, .svg, .pdf). False with *error set on failure.
     bool exportPlotTo(const QString& path, int config, QString* error = nullptr);
@@ -174,11 +176,13 @@ private:
     BackgroundTask* m_sceneTask = nullptr;
     std::shared_ptr<StudyResults> m_results;
     LimitsEditor* m_limitsEditor = nullptr;
+    FrequencyGridEditor* m_frequencyEditor = nullptr;
     BackgroundTask* m_recomputeTask = nullptr;
     QTimer* m_whatIfTimer = nullptr;
     VesselEditor* m_vesselEditor = nullptr;
     QWidget* m_vesselWindow = nullptr;
     QString m_whatIfNote; ///< how the shown results were last updated
+    bool m_resultsStale = false; ///< the study differs from the run beyond sea/limits
 };
 
 /// Multi-line text with the versions of Davit, Qt, VTK, Eigen and SQLite.

@@ -142,6 +142,7 @@ private slots:
     void seaStateRecomputesWithoutPanelSolve();
     void secondRunFromCache();
     void cacheViewListsPrunesClears();
+    void frequencyEditorEdits();
     void cleanupTestCase();
 
 private:
@@ -588,6 +589,50 @@ void TestResultsTab::cacheViewListsPrunesClears()
     QCOMPARE(int(views.size()), n + 1);
     QCOMPARE(views.last()->info().hydroRuns, std::int64_t(0));
     views.last()->close();
+}
+
+void TestResultsTab::frequencyEditorEdits()
+{
+    FrequencyGridEditor* fe = m_w->frequencyEditor();
+    QVERIFY(fe);
+    QUndoStack* undo = m_w->document()->undoStack();
+    const std::vector<double> omegas0 = m_w->document()->study().omegas;
+    QCOMPARE(omegas0.size(), std::size_t(16));
+    QVERIFY2(
+        fe->summaryText().startsWith(QStringLiteral("16 wave frequencies 0.3–1.8 rad/s; "
+                                                    "panel method at 3 frequencies up to 1.8")),
+        qPrintable(fe->summaryText()));
+    // Through the spin box, as a user: step 0.1 -> 0.05 gives 31 frequencies 0.3 .. 1.8.
+    auto* step = fe->findChild<QDoubleSpinBox*>(QStringLiteral("omegaStep"));
+    QVERIFY(step);
+    const int steps = undo->count();
+    step->setValue(0.05);
+    QCOMPARE(undo->count(), steps + 1);
+    const std::vector<double>& w = m_w->document()->study().omegas;
+    QCOMPARE(w.size(), std::size_t(31));
+    QCOMPARE(w.front(), 0.3);
+    QCOMPARE(w.back(), 1.8);
+    QCOMPARE(w[1], 0.35);
+    // The plots say they are of the previous run.
+    QVERIFY2(m_w->polarWidget()->infoText().contains(QStringLiteral("changed since this run")),
+             qPrintable(m_w->polarWidget()->infoText()));
+    undo->undo();
+    QCOMPARE(m_w->document()->study().omegas, omegas0);
+    QCOMPARE(step->value(), 0.1);
+    QVERIFY(!m_w->polarWidget()->infoText().contains(QStringLiteral("changed since this run")));
+    // Panel-method grid: up to 2.4 rad/s by 0.6 = 4 frequencies (pipeline hydroFrequencyGrid).
+    QVERIFY(fe->setPanelFrequencies(2.4, 0.6));
+    QCOMPARE(hydroFrequencyGrid(m_w->document()->study()).size(), std::size_t(4));
+    QVERIFY(fe->summaryText().contains(QStringLiteral("panel method at 4 frequencies up to 2.4")));
+    undo->undo();
+    QCOMPARE(m_w->document()->study().hydro.omegaEMax, 1.8);
+    // Impossible grids are refused and change nothing.
+    const int steps2 = undo->count();
+    QVERIFY(!fe->setWaveFrequencies(1.5, 0.5, 0.1)); // to < from: no frequency
+    QVERIFY(!fe->setPanelFrequencies(20.0, 0.1));    // above 10 rad/s (Study::validate)
+    QCOMPARE(undo->count(), steps2);
+    QCOMPARE(m_w->document()->study().omegas, omegas0);
+    QVERIFY(m_w->waitIdle(30000));
 }
 
 void TestResultsTab::cleanupTestCase()
