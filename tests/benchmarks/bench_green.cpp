@@ -10,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -64,6 +65,40 @@ static void BM_deepWaveTerm(benchmark::State& st)
     }
 }
 BENCHMARK(BM_deepWaveTerm);
+
+// The same points sorted by ρ: consecutive calls mostly hit the same table patch (the cost
+// without cache misses on the tables; panel-method rows are partly coherent like this).
+static void BM_deepWaveTermSorted(benchmark::State& st)
+{
+    std::vector<HV> s = sampleHV();
+    std::sort(s.begin(), s.end(), [](const HV& a, const HV& b) {
+        return a.h * a.h + a.v * a.v < b.h * b.h + b.v * b.v;
+    });
+    deepWaveTerm(1.0, -1.0);
+    std::size_t i = 0;
+    for (auto _ : st) {
+        const HV& p = s[i++ & 4095];
+        benchmark::DoNotOptimize(deepWaveTerm(p.h, p.v));
+    }
+}
+BENCHMARK(BM_deepWaveTermSorted);
+
+// Inner region only (ρ < 1: log-polar patches, 63 % of the random mix), random order.
+static void BM_deepWaveTermInner(benchmark::State& st)
+{
+    std::vector<HV> s;
+    for (const HV& p : sampleHV())
+        if (p.h * p.h + p.v * p.v < 1.0)
+            s.push_back(p);
+    deepWaveTerm(1.0, -1.0);
+    std::size_t i = 0;
+    const std::size_t n = s.size();
+    for (auto _ : st) {
+        const HV& p = s[i++ % n];
+        benchmark::DoNotOptimize(deepWaveTerm(p.h, p.v));
+    }
+}
+BENCHMARK(BM_deepWaveTermInner);
 
 static void BM_deepWaveTermReference(benchmark::State& st)
 {

@@ -150,24 +150,17 @@ WaveGreenValue deepWaveGreen(const Eigen::Vector3d& x, const Eigen::Vector3d& xi
     const double h = K * R, v = K * zz;
     DAVIT_REQUIRE(h > 0.0 || v < 0.0, "wave Green function evaluated at its singular point",
                   "x = ξ on z = 0", "distinct points", "integrate over the panel instead");
-    const WaveTerm w = deepWaveTerm(h, v);
-    const double ev = std::exp(v);
-    double j0, j1, y0, y1;
-    if (h > 0.0) {
-        besselJY01(h, j0, j1, y0, y1);
-    } else {
-        j0 = 1.0;
-        j1 = 0.0;
-    }
-    out.value = cd(2.0 * K * w.F, -2.0 * kPiD * K * ev * j0);
+    const WaveTermBessel w = deepWaveTermBessel(h, v);
+    out.value = cd(2.0 * K * w.F, -2.0 * kPiD * K * w.eJ0);
     const double K2 = K * K;
     // ∂/∂R: 2K² Fh + 2πiK² e^{v} J1;   ∂/∂z: 2K² Fv − 2πiK² e^{v} J0.
-    const cd dR(2.0 * K2 * w.Fh, 2.0 * kPiD * K2 * ev * j1);
+    const cd dR(2.0 * K2 * w.Fh, 2.0 * kPiD * K2 * w.eJ1);
     if (R > 0.0) {
-        out.gradField.x() = dR * (dx / R);
-        out.gradField.y() = dR * (dy / R);
+        const double iR = 1.0 / R;
+        out.gradField.x() = dR * (dx * iR);
+        out.gradField.y() = dR * (dy * iR);
     }
-    out.gradField.z() = cd(2.0 * K2 * w.Fv, -2.0 * kPiD * K2 * ev * j0);
+    out.gradField.z() = cd(2.0 * K2 * w.Fv, -2.0 * kPiD * K2 * w.eJ0);
     return out;
 }
 

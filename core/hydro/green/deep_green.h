@@ -12,7 +12,8 @@
 // which with e^{iωt} is an outgoing wave (the MINUS sign of the imaginary part; verified in
 // tests/unit/green). Units: G_w in 1/m, gradients in 1/m², panel integrals times m².
 //
-// Accuracy: that of deepWaveTerm (1e-6 relative or better) and besselJ0/J1 (1e-13).
+// Accuracy: that of deepWaveTermBessel (F, its derivatives and e^{v} J0, e^{v} J1 tabulated
+// together: 1e-6 relative or 1e-8 absolute, measured ~1e-7 / 3e-8 in tests/unit/green).
 
 #include "mesh/panel_mesh.h"
 

@@ -141,9 +141,19 @@ inline int bandOf(double rho)
 constexpr double kPhasePerPatch = 2.0; // max ρ·Δα per outer patch (oscillation resolution)
 constexpr int kLut = 256;              // cells of the y → angular patch lookup
 
-struct Patch {
-    std::array<double, kN * kN> f{}, t{}; ///< coefficients of (Q or F) and (T or Fh)
+// Four functions share each patch, as one 4-vector per coefficient:
+//   m = 0: Q' (inner) or F (outer),  m = 1: T' (inner) or Fh / sin α (outer),
+//   m = 2: E0 = e^{v} J0(h),        m = 3: E1 = e^{v} J1(h) / sin α,
+// so that one pass of 4-wide multiply-adds evaluates all four (and the Green function needs no
+// Bessel function or exponential of its own). Inner region: Q' = F + E0 ln ρ and
+// T' = Fh / sin α + E0 / (ρ + a) (E0 in place of e^{v}: the difference e^{v}(1 − J0) ln ρ =
+// O(ρ² ln ρ), resp. O(ρ), is smooth in (ln ρ, y), and F = Q' − E0 ln ρ needs no exp).
+// (A triangular truncation i + j < kN was tried: 4.5e-6 error near v = 0, too coarse.)
+constexpr int kFns = 4;
+using V4 = double __attribute__((vector_size(32)));
+struct alignas(64) Patch {
     double x0 = 0, xScale = 0, y0 = 0, yScale = 0;
+    V4 c[kN * kN]; ///< c[i kN + j]: T_i(x) T_j(y) coefficients of the four functions
 };
 
 // The angular subdivision of one band: boundaries in y and a lookup table.
@@ -183,6 +193,7 @@ struct WaveTables {
     std::array<AngularSplit, kOuterBands> bands;
     double sMin = std::log(kRhoMin);
     double ds = -std::log(kRhoMin) / kInnerS;
+    double invDs = kInnerS / -std::log(kRhoMin);
 
     static void fit(Patch& p, double x0, double x1, double y0, double y1, bool innerRegion)
     {
@@ -190,7 +201,7 @@ struct WaveTables {
         p.xScale = 2.0 / (x1 - x0);
         p.y0 = 0.5 * (y0 + y1);
         p.yScale = 2.0 / (y1 - y0);
-        std::array<double, kN * kN> vf{}, vt{};
+        std::array<std::array<double, kN * kN>, kFns> vals{};
         for (int i = 0; i < kN; ++i) {
             const double xm = 0.5 * (x0 + x1) + 0.5 * (x1 - x0) * green::chebyshevNode(i, kN);
             const double rho = innerRegion ? std::exp(xm) : xm;
@@ -200,14 +211,19 @@ struct WaveTables {
                 const double sinA = std::sqrt(std::max(0.0, 1.0 - y * y));
                 const double a = rho * y, h = rho * sinA;
                 const WaveTerm w = waveTermIntegral<true>(h, -a, 1e-13);
+                const double ev = std::exp(-a);
+                const double e0 = ev * reference::besselJ0(h);
+                const double e1 = ev * reference::besselJ1(h) / sinA;
+                const int k = i * kN + j;
                 if (innerRegion) {
-                    const double ev = std::exp(-a);
-                    vf[i * kN + j] = w.F + ev * xm;
-                    vt[i * kN + j] = w.Fh / sinA + ev / (rho + a);
+                    vals[0][k] = w.F + e0 * xm;
+                    vals[1][k] = w.Fh / sinA + e0 / (rho + a);
                 } else {
-                    vf[i * kN + j] = w.F;
-                    vt[i * kN + j] = w.Fh / sinA;
+                    vals[0][k] = w.F;
+                    vals[1][k] = w.Fh / sinA;
                 }
+                vals[2][k] = e0;
+                vals[3][k] = e1;
             }
         }
         // Separable 2-D transform.
@@ -228,8 +244,12 @@ struct WaveTables {
                     c[i * kN + j] = cc[i];
             }
         };
-        transform(vf, p.f);
-        transform(vt, p.t);
+        for (int m = 0; m < kFns; ++m) {
+            std::array<double, kN * kN> cm{};
+            transform(vals[m], cm);
+            for (int k = 0; k < kN * kN; ++k)
+                p.c[k][m] = cm[static_cast<std::size_t>(k)];
+        }
     }
 
     WaveTables()
@@ -283,10 +303,12 @@ const WaveTables& waveTables()
     return t;
 }
 
-inline void evalPatch(const Patch& p, double xv, double yv, double& f, double& t)
+// All four functions of a patch at (xv, yv): Σ_j T_j(y) Σ_i c_ij T_i(x), in 4-wide
+// vector multiply-adds (AVX2 + FMA in the x86-64-v3 clone, two SSE2 halves otherwise).
+inline void evalPatch(const Patch& p, double xv, double yv, double out[kFns])
 {
     const double x = (xv - p.x0) * p.xScale, y = (yv - p.y0) * p.yScale;
-    std::array<double, kN> tx, ty;
+    double tx[kN], ty[kN];
     tx[0] = 1.0;
     tx[1] = x;
     ty[0] = 1.0;
@@ -295,18 +317,28 @@ inline void evalPatch(const Patch& p, double xv, double yv, double& f, double& t
         tx[k] = 2.0 * x * tx[k - 1] - tx[k - 2];
         ty[k] = 2.0 * y * ty[k - 1] - ty[k - 2];
     }
-    double sf = 0.0, st = 0.0;
+    // Row sums Σ_j c_ij T_j(y) are independent chains (no accumulator array in memory), each
+    // split in even and odd j to halve its latency.
+    V4 r0 = {0.0, 0.0, 0.0, 0.0}, r1 = r0;
+#pragma GCC unroll 10
     for (int i = 0; i < kN; ++i) {
-        double af = 0.0, at = 0.0;
-        for (int j = 0; j < kN; ++j) {
-            af += p.f[i * kN + j] * ty[j];
-            at += p.t[i * kN + j] * ty[j];
+        const V4* c = p.c + i * kN;
+        V4 even = c[0], odd = c[1] * ty[1];
+#pragma GCC unroll 10
+        for (int j = 2; j + 1 < kN; j += 2) {
+            even += c[j] * ty[j];
+            odd += c[j + 1] * ty[j + 1];
         }
-        sf += af * tx[i];
-        st += at * tx[i];
+        if constexpr (kN % 2 == 1)
+            even += c[kN - 1] * ty[kN - 1];
+        if (i % 2 == 0)
+            r0 += (even + odd) * tx[i];
+        else
+            r1 += (even + odd) * tx[i];
     }
-    f = sf;
-    t = st;
+    const V4 r = r0 + r1;
+    for (int m = 0; m < kFns; ++m)
+        out[m] = r[m];
 }
 
 // F, Fh for ρ >= kRhoFar: −π e^{v} Y0(h) (h >= 1; for h < 1, e^{v} < e^{−29}) plus the
@@ -319,7 +351,7 @@ constexpr std::array<double, 42> kInverse = [] {
     return t;
 }();
 
-WaveTerm farField(double h, double a, double rho)
+void farField(double h, double a, double rho, WaveTermBessel& w)
 {
     const double x = a / rho, ir = 1.0 / rho;
     double s = 0.0, sh = 0.0;
@@ -343,18 +375,69 @@ WaveTerm farField(double h, double a, double rho)
         if (fact < 1e-16 * ir)
             break;
     }
-    WaveTerm w;
     w.F = s;
     w.Fh = sh;
-    if (h >= 1.0 && a < 45.0) { // beyond, π e^{v} |Y0| < 1e-19: below round-off of S
+    w.eJ0 = 0.0;
+    w.eJ1 = 0.0;
+    // Beyond a = 45, π e^{v} |Y0| < 1e-19 is below the round-off of S, and e^{v} J0 < 3e-20.
+    if (a < 45.0) {
         const double ev = std::exp(-a);
-        double j0, j1, y0, y1;
-        besselJY01(h, j0, j1, y0, y1);
-        w.F -= kPiD * ev * y0;
-        w.Fh += kPiD * ev * y1;
+        if (h >= 1.0) {
+            double j0, j1, y0, y1;
+            besselJY01(h, j0, j1, y0, y1);
+            w.F -= kPiD * ev * y0;
+            w.Fh += kPiD * ev * y1;
+            w.eJ0 = ev * j0;
+            w.eJ1 = ev * j1;
+        } else {
+            w.eJ0 = ev * besselJ0(h);
+            w.eJ1 = ev * besselJ1(h);
+        }
     }
     w.Fv = w.F + ir;
-    return w;
+}
+
+// The fast evaluation for h, a = −v >= 0 (finite). Cloned for x86-64-v3 (AVX2 + FMA, chosen at
+// load time when the processor has it) and the baseline.
+// (Output by reference: returning the struct from several paths cost a rep movs per call.)
+[[gnu::target_clones("arch=x86-64-v3", "default")]] void fastWaveTerm(double h, double a,
+                                                                      WaveTermBessel& w)
+{
+    const double rho = std::sqrt(h * h + a * a);
+    if (rho >= kRhoFar) {
+        farField(h, a, rho, w);
+        return;
+    }
+    if (rho == 0.0) {
+        w.F = std::numeric_limits<double>::infinity();
+        w.Fh = 0.0;
+        w.Fv = w.F;
+        w.eJ0 = 1.0;
+        w.eJ1 = 0.0;
+        return;
+    }
+    const WaveTables& tab = waveTables();
+    const double ir = 1.0 / rho;
+    const double y = std::min(a * ir, 1.0);
+    const double sinA = h * ir;
+    double c[kFns];
+    if (rho < 1.0) {
+        const double lnRho = std::log(rho);
+        const double s = std::max(lnRho, tab.sMin);
+        const int i = std::min(static_cast<int>((s - tab.sMin) * tab.invDs), kInnerS - 1);
+        const int j = y < tab.inner.yb[1] ? 0 : 1;
+        evalPatch(tab.patches[static_cast<std::size_t>(i * kInnerA + j)], s, y, c);
+        w.F = c[0] - c[2] * lnRho;
+        w.Fh = sinA * (c[1] - c[2] / (rho + a));
+    } else {
+        const AngularSplit& band = tab.bands[static_cast<std::size_t>(bandOf(rho))];
+        evalPatch(tab.patches[static_cast<std::size_t>(band.offset + band.find(y))], rho, y, c);
+        w.F = c[0];
+        w.Fh = sinA * c[1];
+    }
+    w.eJ0 = c[2];
+    w.eJ1 = sinA * c[3];
+    w.Fv = w.F + ir;
 }
 } // namespace
 
@@ -368,35 +451,21 @@ WaveTerm deepWaveTerm(double h, double v)
 {
     if (!(h >= 0.0 && v <= 0.0) || !std::isfinite(h) || !std::isfinite(v))
         checkArguments(h, v);
-    const double a = -v;
-    const double rho = std::sqrt(h * h + a * a);
-    if (rho >= kRhoFar)
-        return farField(h, a, rho);
+    WaveTermBessel b;
+    fastWaveTerm(h, -v, b);
     WaveTerm w;
-    if (rho == 0.0) {
-        w.F = std::numeric_limits<double>::infinity();
-        w.Fv = w.F;
-        return w;
-    }
-    const WaveTables& tab = waveTables();
-    const double ir = 1.0 / rho;
-    const double y = std::min(a * ir, 1.0);
-    double f, t;
-    if (rho < 1.0) {
-        const double s = std::max(std::log(rho), tab.sMin);
-        const int i = std::min(static_cast<int>((s - tab.sMin) / tab.ds), kInnerS - 1);
-        const int j = y < tab.inner.yb[1] ? 0 : 1;
-        evalPatch(tab.patches[static_cast<std::size_t>(i * kInnerA + j)], s, y, f, t);
-        const double ev = std::exp(v);
-        w.F = f - ev * std::log(rho);
-        w.Fh = h * ir * (t - ev / (rho + a));
-    } else {
-        const AngularSplit& band = tab.bands[static_cast<std::size_t>(bandOf(rho))];
-        evalPatch(tab.patches[static_cast<std::size_t>(band.offset + band.find(y))], rho, y, w.F,
-                  t);
-        w.Fh = h * ir * t;
-    }
-    w.Fv = w.F + ir;
+    w.F = b.F;
+    w.Fh = b.Fh;
+    w.Fv = b.Fv;
+    return w;
+}
+
+WaveTermBessel deepWaveTermBessel(double h, double v)
+{
+    if (!(h >= 0.0 && v <= 0.0) || !std::isfinite(h) || !std::isfinite(v))
+        checkArguments(h, v);
+    WaveTermBessel w;
+    fastWaveTerm(h, -v, w);
     return w;
 }
 

@@ -247,6 +247,74 @@ private slots:
               worstFh, worstFv);
         QCOMPARE(n, 0);
     }
+    // The Bessel parts e^{v} J0(h), e^{v} J1(h) returned with the wave term (tabulated on the
+    // same patches for ρ < 31) against e^{v} × the reference Bessel functions (libstdc++ /
+    // series, ~1e-14), and the Green function built from them against one built from the
+    // reference wave term and reference Bessel functions. Same sample and acceptance rule as
+    // fastMatchesReferenceDensely: 1e-6 relative or 1e-8 absolute (G: times its scale 2K).
+    void besselPartsMatchReference()
+    {
+        std::mt19937_64 rng(777);
+        std::uniform_real_distribution<double> u01(0.0, 1.0);
+        double worst0 = 0, worst1 = 0;
+        int bad = 0;
+        for (int i = 0; i < 3000; ++i) {
+            const double rho = std::pow(10.0, -7.0 + 10.0 * u01(rng));
+            double al = 0.5 * kPiD * u01(rng);
+            if (i % 10 == 0)
+                al = 0.5 * kPiD;
+            if (i % 10 == 1)
+                al = 0.0;
+            const double h = rho * std::sin(al), v = -rho * std::cos(al);
+            const WaveTermBessel b = deepWaveTermBessel(h, v);
+            const WaveTerm w = deepWaveTerm(h, v);
+            QCOMPARE(b.F, w.F); // the same evaluation
+            QCOMPARE(b.Fh, w.Fh);
+            const double e0 = std::exp(v) * reference::besselJ0(h);
+            const double e1 = std::exp(v) * reference::besselJ1(h);
+            worst0 = std::max(worst0, errorMeasure(b.eJ0, e0, 1e-2));
+            worst1 = std::max(worst1, errorMeasure(b.eJ1, e1, 1e-2));
+            if (!(close(b.eJ0, e0, 1e-6, 1e-8) && close(b.eJ1, e1, 1e-6, 1e-8)) && bad++ < 10)
+                qWarning("h=%.10g v=%.10g: eJ0 %.12g/%.12g eJ1 %.12g/%.12g", h, v, b.eJ0, e0, b.eJ1,
+                         e1);
+        }
+        qInfo("e^v J0, e^v J1 vs reference, 3000 random points: max error %.2e, %.2e", worst0,
+              worst1);
+        QCOMPARE(bad, 0);
+
+        const double K = 0.8;
+        const Vec3 xi(0.3, -0.2, -1.0);
+        double worstG = 0;
+        for (int i = 0; i < 500; ++i) {
+            const Vec3 x(30.0 * (u01(rng) - 0.5), 30.0 * (u01(rng) - 0.5), -10.0 * u01(rng));
+            const auto g = deepWaveGreen(x, xi, K);
+            const double dx = x.x() - xi.x(), dy = x.y() - xi.y(), R = std::hypot(dx, dy);
+            const double h = K * R, v = K * (x.z() + xi.z());
+            const WaveTerm r = deepWaveTermReference(h, v);
+            const double ev = std::exp(v), j0 = reference::besselJ0(h);
+            const double j1 = reference::besselJ1(h);
+            const std::complex<double> val(2 * K * r.F, -2 * kPiD * K * ev * j0);
+            const std::complex<double> dR(2 * K * K * r.Fh, 2 * kPiD * K * K * ev * j1);
+            const std::complex<double> dz(2 * K * K * r.Fv, -2 * kPiD * K * K * ev * j0);
+            const std::complex<double> ref[4] = {val, dR * dx / R, dR * dy / R, dz};
+            const std::complex<double> got[4] = {g.value, g.gradField.x(), g.gradField.y(),
+                                                 g.gradField.z()};
+            for (int k = 0; k < 4; ++k) {
+                const double scale = k == 0 ? 2 * K : 2 * K * K;
+                const double err = std::abs(got[k] - ref[k]);
+                worstG = std::max(worstG, err / std::max(std::abs(ref[k]), 1e-2 * scale));
+                QVERIFY2(err <= std::max(1e-6 * std::abs(ref[k]), 1e-8 * scale),
+                         qPrintable(QString("component %1 at x = (%2, %3, %4): %5 vs %6")
+                                        .arg(k)
+                                        .arg(x.x())
+                                        .arg(x.y())
+                                        .arg(x.z())
+                                        .arg(std::abs(got[k]))
+                                        .arg(std::abs(ref[k]))));
+            }
+        }
+        qInfo("deepWaveGreen vs reference construction, 500 points: max error %.2e", worstG);
+    }
     void waveTermIdentities()
     {
         // (1) F(h, 0) = −(π/2)(H0(h) + Y0(h)) (Newman 1985), independent of the quadrature;
