@@ -11,7 +11,8 @@
 //    reference is negative at two frequencies: noise). Excitation: magnitudes only.
 //    Our moments are about each body's own reference point; they are moved to (0, 0, -2.5)
 //    with A' = T_a^T A T_b, X' = T_a^T X, T = [[I, -[d]x], [0, I]], d = o_b - (0, 0, -2.5).
-// 2. Identities of the 12 x 12 problem: A and B symmetric within 1e-3 of max |A|, |B|; B
+// 2. Identities of the 12 x 12 problem: A and B symmetric within 1e-3 of max |A|, |B| (the
+//    10 m box on edge-graded 0.357 m panels resolves the r^(2/3) edge flow enough); B
 //    positive semi-definite (min eigenvalue >= -1e-3 max eigenvalue); Haskind within 2 %.
 // 3. Far apart (750 m = 75 lengths): diagonal A, B of each body within 1 % of its single-body
 //    run; the cross-body impedance and the change of excitation decay like R^(-1/2)
@@ -125,11 +126,11 @@ class TestTwoBoxes : public QObject {
 private slots:
     void initTestCase()
     {
-        // Panels of about 0.5 m on the 10 m box (20 x 20 x 10: 1200 wet), 0.505 m on the turned
-        // box (14 x 14 x 10: 756 wet), cosine-graded toward the bottom and vertical edges (the
-        // r^(2/3) flow round the sharp edges, README section 2).
+        // Panels of about 0.357 m on the 10 m box (28 x 28 x 14: 2352 wet), 0.505 m on the
+        // turned box (14 x 14 x 10: 756 wet), cosine-graded toward the bottom and vertical edges
+        // (the r^(2/3) flow round the sharp edges, README section 2).
         std::vector<HydroBody> bodies = {
-            body("cube", test::box(10, 10, 5, 10.0 / 20, true, 1.0), {100, 0, 0}, 0),
+            body("cube", test::box(10, 10, 5, 10.0 / 28, true, 1.0), {100, 0, 0}, 0),
             body("rotated_cube", test::box(7.0710678, 7.0710678, 5, 7.0710678 / 14, true, 1.0),
                  {0, 0, 0}, 45)};
         NullFeedback fb;
@@ -281,14 +282,10 @@ private slots:
               m_pair.checks.dampingAsymmetry, m_pair.checks.dampingMinEigenRatio,
               m_pair.checks.haskindMaxRelError);
         QVERIFY(asymA <= 1e-3);
-        // Known shortfall of the solver (reported 2026-12-13): the sway-roll and surge-pitch
-        // couplings of the 10 m box differ from their transposes: 1.7e-3 of max |B| with the
-        // edge-graded meshes (B42 5.668e5 vs B24 5.654e5 N s at 1.30 rad/s), 3.4e-3 with the
-        // regular grid of the same size. Cause (README, tests/unit/bem/test_symmetry_edges): the
-        // r^(2/3) flow round the sharp bottom edges; the asymmetry falls as h^(4/3) on regular
-        // grids, h^2 on graded ones. When the solver meets 1e-3 this check XPASSes and the
-        // marker must go.
-        QEXPECT_FAIL("", "B asymmetry of the box pair is 1.7e-3 > 1e-3 (sharp edges)", Continue);
+        // B asymmetry is discretisation error of the sharp box edges (README section 2,
+        // tests/unit/bem/test_symmetry_edges): it falls as h^(4/3) on regular grids (3.4e-3
+        // with regular 0.5 m panels) and as h^2 on edge-graded ones (1.7e-3 graded at 0.5 m,
+        // 8.7e-4 graded at 0.357 m: the mesh above; worst entry sway-roll of the 10 m box).
         QVERIFY(asymB <= 1e-3);
         QVERIFY(minEig >= -1e-3);
         QVERIFY(m_pair.checks.haskindMaxRelError <= 0.02);
