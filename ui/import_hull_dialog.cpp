@@ -293,15 +293,19 @@ ImportHullDialog::ImportHullDialog(QWidget* parent) : QDialog(parent)
         m_rotation[i]->setSuffix(QStringLiteral("°"));
         form->addRow(tr(rot[i]), m_rotation[i]);
     }
-    m_info = new QLabel(this);
-    m_info->setWordWrap(true);
-    form->addRow(m_info);
     left->addLayout(form);
     left->addStretch(1);
     body->addLayout(left);
+    auto* right = new QVBoxLayout;
     m_preview = new HullView(this);
     m_preview->setMinimumSize(420, 320);
-    body->addWidget(m_preview, 1);
+    right->addWidget(m_preview, 1);
+    m_info = new QLabel(this);
+    m_info->setObjectName(QStringLiteral("importInfo"));
+    m_info->setWordWrap(true);
+    m_info->setMinimumHeight(2 * m_info->fontMetrics().lineSpacing() + 4);
+    right->addWidget(m_info);
+    body->addLayout(right, 1);
     top->addLayout(body, 1);
 
     m_error = new QLabel(this);
@@ -321,7 +325,7 @@ ImportHullDialog::ImportHullDialog(QWidget* parent) : QDialog(parent)
                               m_rotation[1], m_rotation[2]})
         connect(s, &QDoubleSpinBox::valueChanged, this, &ImportHullDialog::updatePreview);
     updateSource();
-    resize(960, 600);
+    resize(980, 700);
 }
 
 QString ImportHullDialog::filePath() const
@@ -561,15 +565,17 @@ void ImportHullDialog::updatePreview()
         return;
     const PanelMesh m = mesh();
     const auto [lo, hi] = m.bounds();
-    m_info->setText(tr("%1 panels, %2 vertices\nx %3 … %4 m\ny %5 … %6 m\nz %7 … %8 m")
-                        .arg(m.nPanels())
-                        .arg(m.nVertices())
-                        .arg(lo.x(), 0, 'f', 2)
-                        .arg(hi.x(), 0, 'f', 2)
-                        .arg(lo.y(), 0, 'f', 2)
-                        .arg(hi.y(), 0, 'f', 2)
-                        .arg(lo.z(), 0, 'f', 2)
-                        .arg(hi.z(), 0, 'f', 2));
+    const QString extent = tr("%1 panels, %2 vertices; x %3 … %4 m, y %5 … %6 m, z %7 … %8 m")
+                               .arg(m.nPanels())
+                               .arg(m.nVertices())
+                               .arg(lo.x(), 0, 'f', 2)
+                               .arg(hi.x(), 0, 'f', 2)
+                               .arg(lo.y(), 0, 'f', 2)
+                               .arg(hi.y(), 0, 'f', 2)
+                               .arg(lo.z(), 0, 'f', 2)
+                               .arg(hi.z(), 0, 'f', 2);
+    m_info->setText(m_rawDescription.isEmpty() ? extent
+                                               : m_rawDescription + QLatin1Char('\n') + extent);
     // Preview: panels below z = 0 shown wet, above dry (by centroid), as they would float.
     PanelMesh shown = m;
     std::vector<Panel> panels = shown.panels();

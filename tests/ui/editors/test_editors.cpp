@@ -271,6 +271,10 @@ void TestEditors::appendagesAndPoints()
     doc->undoStack()->undo(); // rename
     QVERIFY(doc->vessel(VesselRole::Boat).points.count("console"));
     QCOMPARE(doc->vessel(VesselRole::Boat).points.at("console").x(), 0.5);
+    // An image of the editor window kept in the build tree for inspection.
+    QVERIFY(w.findChild<QWidget*>(QStringLiteral("vesselWindow"))
+                ->grab()
+                .save(QStringLiteral(DAVIT_BINARY_DIR "/tests/ui/editors/vessel_editor.png")));
     QVERIFY(w.waitIdle(60000));
 }
 
@@ -305,6 +309,7 @@ void TestEditors::generatedBoxRoundTrips()
             return;
         }
         dlg->setTransform(1.0, Eigen::Vector3d(0.0, -30.0, 0.0), Eigen::Vector3d(0, 0, 0));
+        dlg->grab().save(QStringLiteral(DAVIT_BINARY_DIR "/tests/ui/editors/import_box.png"));
         driven = true;
         dlg->accept();
     });
