@@ -30,6 +30,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QTreeWidget>
 #include <QtTest>
 
 #include <filesystem>
@@ -80,6 +81,8 @@ private slots:
     void generatedBoxRoundTrips();
     void fileHullRoundTripsWithTransform();
     void tuneRollByGyradius();
+    void tuneCancels();
+    void reachableFromTreeAndMenu();
 };
 
 void TestEditors::initTestCase()
@@ -449,6 +452,61 @@ void TestEditors::tuneRollByGyradius()
     // One undo step restores the detuned value.
     doc->undoStack()->undo();
     QCOMPARE(doc->vessel(VesselRole::Boat).radiiOfGyration->x(), 1.2);
+    QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::tuneCancels()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    w.showVesselEditor(1);
+    VesselEditor* e = w.vesselEditor();
+    const std::string before = davit::vesselToJson(doc->vessel(VesselRole::Boat));
+    const int steps = doc->undoStack()->count();
+    QSignalSpy finished(e, &VesselEditor::tuneFinished);
+    e->tune();
+    QVERIFY(e->isTuning());
+    e->cancelTune();
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.first().first().toBool(), false);
+    QVERIFY(!e->isTuning());
+    QVERIFY(e->tuneResultText().contains(QStringLiteral("cancelled")));
+    QCOMPARE(davit::vesselToJson(doc->vessel(VesselRole::Boat)), before);
+    QCOMPARE(doc->undoStack()->count(), steps);
+    QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::reachableFromTreeAndMenu()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    auto* tree = w.findChild<QTreeWidget*>(QStringLiteral("studyTree"));
+    QVERIFY(tree);
+    const QList<QTreeWidgetItem*> ships =
+        tree->findItems(QStringLiteral("Ship:"), Qt::MatchStartsWith | Qt::MatchRecursive);
+    QCOMPARE(ships.size(), 1);
+    emit tree->itemDoubleClicked(ships.first(), 0);
+    QCOMPARE(w.vesselEditor()->role(), VesselRole::Ship);
+    QVERIFY(w.findChild<QWidget*>(QStringLiteral("vesselWindow"))->isVisible());
+    QCOMPARE(w.vesselEditor()->findChild<QLineEdit*>(QStringLiteral("vesselMass"))->text(),
+             QStringLiteral("3713000")); // the demo frigate (resources/vessels/frigate.json)
+
+    // Edit > Boat properties…
+    QAction* boat = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->text() == QStringLiteral("&Boat properties…"))
+            boat = a;
+    QVERIFY(boat);
+    boat->trigger();
+    QCOMPARE(w.vesselEditor()->role(), VesselRole::Boat);
+    QCOMPARE(w.vesselEditor()->findChild<QLineEdit*>(QStringLiteral("vesselMass"))->text(),
+             QStringLiteral("7242"));
+
+    // An edited vessel is marked in the tree.
+    QVERIFY(w.vesselEditor()->setFieldText(QStringLiteral("vesselMass"), QStringLiteral("7300")));
+    QCOMPARE(tree->findItems(QStringLiteral("Boat: rhib.json (edited)"), Qt::MatchRecursive).size(),
+             1);
     QVERIFY(w.waitIdle(60000));
 }
 
