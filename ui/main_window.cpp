@@ -1224,9 +1224,10 @@ void MainWindow::updateResultsAfterEdit()
             appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
             return;
         }
-        showResults();
+        showResults(); // the shown plots (and the operability map) with the new limits
         m_whatIfNote = tr("Limits changed: grids and operability recomputed in %1 ms from the "
-                          "kept statistics (no panel solve; hydrodynamics from the last run).")
+                          "kept statistics (no panel solve, no motions; hydrodynamics from the "
+                          "last run).")
                            .arg(t.nsecsElapsed() / 1e6, 0, 'f', 1);
         m_statusText->setText(m_whatIfNote);
         m_polar->setInfoText(resultsInfoText());

@@ -1,5 +1,6 @@
 // The polar heat map painter: cells land where conventions.md puts them, exports are valid
-// files, CSV has every cell. Runs on the offscreen platform (QGuiApplication, no widgets).
+// files, CSV has every cell, cellCentre inverts cellAt, the selected cell is outlined. Runs on the
+// offscreen platform (QGuiApplication, no widgets).
 
 #include "polar_painter.h"
 
@@ -72,6 +73,8 @@ private slots:
     void hotCell_data();
     void hotCell();
     void limitContour();
+    void cellCentreRoundTrip();
+    void selectedOutline();
     void exports();
     void exportErrors();
     void csv();
@@ -132,6 +135,70 @@ void TestPolarPainter::hotCell()
     QCOMPARE(cell.speed, hotSpeed);
     QCOMPARE(cell.heading, hotHeading);
     QCOMPARE(PolarPainter::screenAngleDeg(muDeg * kPi / 180.0), thetaDeg);
+}
+
+void TestPolarPainter::cellCentreRoundTrip()
+{
+    // cellCentre is the inverse of cellAt for every cell (the GUI's tests hover and click
+    // there), with and without the title, colour bar and labels; the centre of the 180° cell
+    // is straight above the disk centre (head seas at the top, conventions.md).
+    const PolarGrid g = makeGrid();
+    const QRectF rect(0, 0, 640, 520);
+    for (const PolarPaintOptions& o : {PolarPaintOptions{}, bare()}) {
+        for (int s = 0; s < 7; ++s)
+            for (int h = 0; h < 24; ++h) {
+                const QPointF p = PolarPainter::cellCentre({s, h}, rect, g, o);
+                const auto c = PolarPainter::cellAt(p, rect, g, o);
+                QCOMPARE(c.speed, s);
+                QCOMPARE(c.heading, h);
+            }
+        const auto L = PolarPainter::layout(rect, g, o);
+        const QPointF head = PolarPainter::cellCentre({3, 12}, rect, g, o); // 6 kn, μ 180°
+        QVERIFY(std::abs(head.x() - L.centre.x()) < 1e-9);
+        QVERIFY(std::abs((L.centre.y() - head.y()) - 6.0 / 13.0 * L.radius) < 1e-9);
+    }
+    // An invalid cell maps to the disk centre.
+    const auto L = PolarPainter::layout(rect, g, bare());
+    QCOMPARE(PolarPainter::cellCentre({-1, -1}, rect, g, bare()), L.centre);
+}
+
+void TestPolarPainter::selectedOutline()
+{
+    // The selected cell is outlined in black over the (uniform) colour of the cells: the
+    // outline pixels appear on its boundary and nowhere else (5 px away from it).
+    const PolarGrid g = makeGrid();
+    const QRectF rect(0, 0, 600, 600);
+    PolarPaintOptions o = bare();
+    auto paint = [&](const PolarPaintOptions& opt) {
+        QImage img(600, 600, QImage::Format_ARGB32);
+        img.fill(Qt::white);
+        QPainter p(&img);
+        PolarPainter::paint(p, rect, g, opt);
+        return img;
+    };
+    const QImage plain = paint(o);
+    o.selectedSpeed = 5;   // 9..11 kn
+    o.selectedHeading = 6; // μ 90°: from starboard, screen angle 90° (right), cell 82.5..97.5°
+    const QImage sel = paint(o);
+    // Every changed pixel lies on or within 4 px of the selected cell; some are black.
+    int changed = 0, black = 0;
+    for (int y = 0; y < 600; ++y)
+        for (int x = 0; x < 600; ++x) {
+            if (sel.pixel(x, y) == plain.pixel(x, y))
+                continue;
+            ++changed;
+            if (sel.pixelColor(x, y).lightness() < 40)
+                ++black;
+            bool near = false;
+            for (int dx = -4; dx <= 4 && !near; dx += 2)
+                for (int dy = -4; dy <= 4 && !near; dy += 2) {
+                    const auto c = PolarPainter::cellAt(QPointF(x + dx, y + dy), rect, g, o);
+                    near = c.speed == 5 && c.heading == 6;
+                }
+            QVERIFY2(near, qPrintable(QStringLiteral("pixel %1,%2 changed").arg(x).arg(y)));
+        }
+    QVERIFY2(changed > 100 && black > 20,
+             qPrintable(QStringLiteral("%1 changed, %2 black").arg(changed).arg(black)));
 }
 
 void TestPolarPainter::limitContour()

@@ -454,6 +454,7 @@ void TestResultsTab::limitEditRedrawsWithoutSolving()
                  m_w->statusText().contains(QStringLiteral("no panel solve")),
              qPrintable(m_w->statusText()));
     QVERIFY(m_w->polarWidget()->infoText().contains(QStringLiteral("Limits changed")));
+    qInfo("%s", qPrintable(m_w->statusText()));
     QCOMPARE(m_w->results().get(), before); // no run
     QCOMPARE(m_w->results()->solverCalls, solverCalls);
     QVERIFY(m_w->waitIdle(30000));
