@@ -665,8 +665,14 @@ PanelMesh makeS175(double draft, int wetPanels, const fs::path& offsets)
     const fs::path file = offsets.empty()
                               ? resourceDir() / "hulls" / "s175" / "S175_offsets_shipx_geometry.mgf"
                               : offsets;
-    const ShipOffsets o = readMgf(file);
+    ShipOffsets o = readMgf(file);
     DAVIT_REQUIRE(o.stations.size() >= 2, "too few stations in the offsets");
+    // The ShipX offsets give x positive AFT: the station at x = -87.5 m carries the bulb
+    // (widest near the keel) and the published LCB is 2.55 m aft of midship (VERES input.hyd,
+    // MSS toolbox). conventions.md wants x forward, so mirror the stations in x.
+    for (auto& st : o.stations)
+        st.x = -st.x;
+    std::reverse(o.stations.begin(), o.stations.end());
     // Each station's section from the keel up, in body axes (z = 0 at the waterline).
     std::vector<Section> secs;
     for (const auto& st : o.stations) {

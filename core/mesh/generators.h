@@ -15,7 +15,8 @@
 // - wigley: 2y/B = (1-ζ²)(1-ξ²)(1+c1ξ²+c2ξ⁴) + c3ζ²(1-ζ⁸)(1-ξ²)⁴, ξ = 2x/L, ζ = z/T
 //   (Journée 1992, Wigley I: c1 = 0.2, c2 = 0, c3 = 1), vertical sides above the waterline.
 // - s175: the S175 container ship offsets (ShipX .mgf, resources/hulls/s175/, MIT licence),
-//   Lpp 175 m, at the draft T (9.5 m design) measured from the baseline.
+//   Lpp 175 m, at the draft T (9.5 m design) measured from the baseline; the file's x
+//   (positive aft) is mirrored so that the bow points to +x.
 // - frigate, rhib: the demo vessels of the bundled study; particulars in
 //   resources/hulls/README.md. Their displacement is matched exactly (to rounding) by
 //   scaling the depth of the wet part of the hull.

@@ -39,15 +39,10 @@ private slots:
     {
         // Hull: S175 offsets (resources/hulls/s175), T = 9.5 m, ~800 wet panels + lid.
         // Orientation: the published loading has the LCB 2.55 m AFT of midship (VERES input.hyd:
-        // LCB 84.953 m from the AP). The offsets file gives x positive aft (ShipX), so a mesh
-        // whose centre of buoyancy lies at x > 0 has its bow at -x: turn it 180° about z so that
-        // the bow points to +x as conventions.md requires (y -> -y is harmless: symmetric hull).
+        // LCB 84.953 m from the AP). makeS175 mirrors the file's x (positive aft, ShipX) so the
+        // bow points to +x as conventions.md requires: the centre of buoyancy must lie at x < 0.
         PanelMesh hull = makeS175(9.5, 800);
-        if (computeHydrostatics(prepareBodyForBem(hull).mesh).centreOfBuoyancy.x() > 0.0) {
-            hull.transform(Eigen::Vector3d(-1.0, -1.0, 1.0).asDiagonal().toDenseMatrix(),
-                           Eigen::Vector3d::Zero());
-            qInfo("S175 offsets mesh has its bow at -x (x_B > 0): turned 180 deg about z");
-        }
+        QVERIFY(computeHydrostatics(prepareBodyForBem(hull).mesh).centreOfBuoyancy.x() < 0.0);
         const BemBody body = prepareBodyForBem(hull);
         const Hydrostatics h = computeHydrostatics(body.mesh);
         // Loading (shared/README.md): KG 9.55 m -> zG = 0.05 m, r44 = 8.33 m, r55 = r66 = 42 m;

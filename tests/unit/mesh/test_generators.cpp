@@ -78,6 +78,11 @@ private slots:
         const double kb = 9.5 + h.centreOfBuoyancy.z();
         QVERIFY2(std::abs(kb - 5.207) / 5.207 < 0.02, qPrintable(QString::number(kb)));
         QVERIFY(std::abs(h.centreOfBuoyancy.y()) < 1e-9);
+        // Bow to +x (conventions.md): the published LCB is 2.547 m AFT of midship (VERES
+        // input.hyd, MSS toolbox: LCB 84.953 m from the AP, Lpp 175 m); 0.5 m = 0.3 % of Lpp
+        // allows for the faceting of the offsets.
+        QVERIFY2(std::abs(h.centreOfBuoyancy.x() - (-2.547)) < 0.5,
+                 qPrintable(QString::number(h.centreOfBuoyancy.x())));
     }
 
     void wigleyClosedForm()
