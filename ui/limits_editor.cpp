@@ -53,7 +53,6 @@ LimitsEditor::LimitsEditor(StudyDocument* doc, QWidget* parent) : QWidget(parent
         r.value->setSuffix(QStringLiteral(" ") + QString::fromUtf8(info.unit));
         r.statistic = new QLabel(this);
         r.source = new QLabel(this);
-        r.source->setMaximumWidth(220);
         r.reset = new QPushButton(tr("Default"), this);
         r.reset->setToolTip(tr("Use the default limit of ops/limits.h again"));
         grid->addWidget(label, row, 0);
@@ -144,8 +143,8 @@ void LimitsEditor::refresh()
         const bool fromStudy = s.limits.count(info.name) > 0;
         const QString source = QString::fromStdString(limits[info.id].source);
         r.source->setToolTip(source);
-        r.source->setText(fromStudy ? tr("study")
-                                    : tr("default: %1").arg(source.left(24) + QStringLiteral("…")));
+        // Short text; the reference (ops/limits.h) in the tooltip.
+        r.source->setText(fromStudy ? tr("study") : tr("default"));
         r.reset->setEnabled(fromStudy);
     }
     m_refreshing = false;

@@ -1158,7 +1158,13 @@ void MainWindow::addResultsMenus()
         appendMessage(static_cast<int>(LogLevel::Error), m);
         m_statusText->setText(m);
     });
-    addDockWidget(Qt::RightDockWidgetArea, dock);
+    // A tab beside the study tree: the rows need the width, the plots keep the centre.
+    auto* studyDock = findChild<QDockWidget*>(QStringLiteral("studyDock"));
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+    if (studyDock) {
+        tabifyDockWidget(studyDock, dock);
+        studyDock->raise();
+    }
     connect(m_limitsEditor, &LimitsEditor::editRejected, this, [this](const QString& m) {
         appendMessage(static_cast<int>(LogLevel::Error), m);
         m_statusText->setText(m);

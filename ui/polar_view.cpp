@@ -14,6 +14,11 @@ namespace davit::ui {
 namespace {
 constexpr double kKnotMs = 0.514444;
 constexpr double kPiD = 3.14159265358979323846;
+QString hint()
+{
+    return PolarCompareWidget::tr(
+        "Hover a cell to read its value; click it for its RAO and spectrum.");
+}
 } // namespace
 
 PolarView::PolarView(QWidget* parent) : QWidget(parent)
@@ -118,7 +123,7 @@ PolarCompareWidget::PolarCompareWidget(QWidget* parent) : QWidget(parent)
     v->addLayout(h, 1);
     m_readout = new QLabel(this);
     m_readout->setObjectName(QStringLiteral("polarReadout"));
-    m_readout->setText(tr("Hover a cell to read its value; click it for its RAO and spectrum."));
+    m_readout->setText(hint());
     v->addWidget(m_readout);
     m_selectedReadout = new QLabel(this);
     m_selectedReadout->setObjectName(QStringLiteral("polarSelected"));
@@ -136,8 +141,10 @@ void PolarCompareWidget::setGrids(const PolarGrid& alone, const PolarGrid& inter
                                   const PolarGrid& difference, const QStringList& extraTitles)
 {
     const PolarGrid& old = m_views[1]->grid();
-    if (old.speeds != interaction.speeds || old.headings != interaction.headings)
+    if (old.speeds != interaction.speeds || old.headings != interaction.headings) {
         m_selected = {};
+        m_readout->setText(hint());
+    }
     // Same colour scale for alone and interaction so that the two can be compared by eye.
     PolarPaintOptions o;
     const auto [a0, a1] = PolarPainter::valueRange(alone, o);

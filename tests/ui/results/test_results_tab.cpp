@@ -36,6 +36,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -221,6 +222,9 @@ void TestResultsTab::runFromTheWindow()
     QVERIFY2(info.contains(QStringLiteral("pair computed (3 ω")), qPrintable(info));
     QVERIFY2(info.contains(QStringLiteral("ship alone computed")), qPrintable(info));
     QVERIFY2(info.contains(QStringLiteral("boat alone computed")), qPrintable(info));
+    // For a look at the layout: DAVIT_TEST_SCREENSHOT=FILE.png saves the window after the run.
+    if (qEnvironmentVariableIsSet("DAVIT_TEST_SCREENSHOT"))
+        m_w->grab().save(qEnvironmentVariable("DAVIT_TEST_SCREENSHOT"));
 }
 
 void TestResultsTab::everyParameterPlotted()
@@ -335,6 +339,11 @@ void TestResultsTab::hoverAndSelectReadTheGrid()
         const double m0 = trapezoid(seriesPoints(m_w->spectrumChart(), k));
         QVERIFY2(std::abs(m0 - rms * rms) <= 1e-9 * rms * rms,
                  qPrintable(QStringLiteral("%1 vs %2").arg(m0).arg(rms * rms)));
+    }
+    if (qEnvironmentVariableIsSet("DAVIT_TEST_SCREENSHOT")) {
+        if (auto* d = m_w->findChild<QDockWidget*>(QStringLiteral("limitsDock")))
+            d->raise();
+        m_w->grab().save(qEnvironmentVariable("DAVIT_TEST_SCREENSHOT") + "_cell.png");
     }
     // RAO = |H| of the kept transfer function.
     const auto rao = seriesPoints(m_w->raoChart(), 1);
