@@ -14,6 +14,14 @@
 #include <thread>
 #include <vector>
 
+// GCC on x86-64: an AVX2 + FMA clone of the hot path besides the baseline one (ifunc, resolved
+// at load time). Elsewhere (other compilers, other architectures) the plain function.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(DAVIT_NO_CPU_CLONES)
+#define DAVIT_CLONE_X86_64_V3 [[gnu::target_clones("arch=x86-64-v3", "default")]]
+#else
+#define DAVIT_CLONE_X86_64_V3
+#endif
+
 namespace davit {
 
 namespace {
@@ -400,8 +408,7 @@ void farField(double h, double a, double rho, WaveTermBessel& w)
 // The fast evaluation for h, a = −v >= 0 (finite). Cloned for x86-64-v3 (AVX2 + FMA, chosen at
 // load time when the processor has it) and the baseline.
 // (Output by reference: returning the struct from several paths cost a rep movs per call.)
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void fastWaveTerm(double h, double a,
-                                                                      WaveTermBessel& w)
+DAVIT_CLONE_X86_64_V3 void fastWaveTerm(double h, double a, WaveTermBessel& w)
 {
     const double rho = std::sqrt(h * h + a * a);
     if (rho >= kRhoFar) {
