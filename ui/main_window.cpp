@@ -19,6 +19,7 @@
 #include "base/units.h"
 #include "base/version.h"
 #include "davit_core.h"
+#include "motion/vessel.h"
 #include "ops/lar_statistics.h"
 #include "ops/limits.h"
 #include "study/pipeline.h"
@@ -853,7 +854,12 @@ void MainWindow::rebuildScene()
     if (m_sceneTask)
         m_sceneTask->cancel(); // its result is dropped by the generation check
     const int gen = ++m_sceneGeneration;
-    const Study study = m_doc->study();
+    Study study = m_doc->study();
+    try {
+        study = studyForRun(); // the 3D view shows unsaved vessel edits too
+    } catch (const std::exception& e) {
+        appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
+    }
     std::vector<HullObject> imported;
     for (const ImportedHull& h : m_doc->importedHulls())
         imported.push_back({QStringLiteral("imported: ") + h.name, h.mesh, HullRole::Hull, {}});
@@ -901,20 +907,33 @@ void MainWindow::runStudy()
         m_statusText->setText(tr("A run is already in progress."));
         return;
     }
-    const Study study = m_doc->study();
+    Study study;
+    try {
+        study = studyForRun();
+    } catch (const std::exception& e) {
+        appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
+        m_statusText->setText(QString::fromUtf8(e.what()));
+        return;
+    }
+    const Study docStudy = m_doc->study();
+    m_runVessels = vesselsSignature();
     QPointer<MainWindow> self(this);
     QElapsedTimer* clock = new QElapsedTimer;
     clock->start();
     m_runTask = BackgroundTask::start(
         this, tr("Running the study"),
-        [self, study, clock](Feedback& fb) -> std::function<void()> {
+        [self, study, docStudy, clock](Feedback& fb) -> std::function<void()> {
             std::shared_ptr<StudyResults> r = runStudyPipeline(study, fb);
-            return [self, r, clock] {
+            return [self, r, docStudy, clock] {
                 const qint64 ms = clock->elapsed();
                 delete clock;
                 if (!self)
                     return;
                 self->m_runTask = nullptr;
+                // The run read the edited vessels from temporary copies: keep the document's
+                // own vessel paths so later edits compare against the study as the user has it.
+                r->setup.study.ship = docStudy.ship;
+                r->setup.study.boat = docStudy.boat;
                 self->m_results = r;
                 self->appendMessage(static_cast<int>(LogLevel::Info),
                                     tr("Study run finished in %1 s").arg(ms / 1000.0, 0, 'f', 1));
@@ -939,12 +958,11 @@ void MainWindow::runStudy()
                 self->m_whatIfNote =
                     tr("Run finished in %1 s: hydrodynamics %2")
                         .arg(ms / 1000.0, 0, 'f', 1)
-                        .arg(computed == 0 ? tr("all from the cache")
-                             : fromCache == 0
-                                 ? tr("computed (%1 frequencies)").arg(computed)
-                                 : tr("%1 frequencies from the cache, %2 computed")
-                                       .arg(fromCache)
-                                       .arg(computed));
+                        .arg(computed == 0    ? tr("all from the cache")
+                             : fromCache == 0 ? tr("computed (%1 frequencies)").arg(computed)
+                                              : tr("%1 frequencies from the cache, %2 computed")
+                                                    .arg(fromCache)
+                                                    .arg(computed));
                 self->m_statusText->setText(self->m_whatIfNote);
                 self->showResults();
                 self->refreshTree();
@@ -1198,12 +1216,38 @@ bool sameStudy(Study a, const Study& b)
 }
 } // namespace
 
+Study MainWindow::studyForRun() const
+{
+    return m_doc->effectiveStudy();
+}
+
+std::string MainWindow::vesselsSignature() const
+{
+    std::string sig;
+    for (VesselRole role : {VesselRole::Ship, VesselRole::Boat}) {
+        try {
+            sig += vesselToJson(m_doc->vessel(role));
+        } catch (const std::exception& e) {
+            sig += std::string("error: ") + e.what(); // unreadable: compares unequal to a run
+        }
+        sig += '\n';
+    }
+    return sig;
+}
+
 void MainWindow::updateResultsAfterEdit()
 {
     if (!m_results || !m_doc->hasStudy() || m_runTask)
         return;
     const Study& b = m_doc->study();
     Study a = m_results->setup.study;
+    if (vesselsSignature() != m_runVessels) {
+        // A vessel was edited in memory since the run: motions and panels may change.
+        m_whatIfTimer->stop();
+        m_resultsStale = true;
+        m_polar->setInfoText(resultsInfoText());
+        return;
+    }
     if (sameStudy(a, b)) {
         m_whatIfTimer->stop(); // e.g. undone back to what is shown
         if (m_resultsStale) {
@@ -1222,8 +1266,7 @@ void MainWindow::updateResultsAfterEdit()
         t.start();
         try {
             const OperatorLimits limits = studyLimits(b);
-            m_results->grids =
-                allLarPolarGrids(m_results->statistics, studyStatistic(b), &limits);
+            m_results->grids = allLarPolarGrids(m_results->statistics, studyStatistic(b), &limits);
             m_results->setup.study.limits = b.limits;
             m_results->setup.study.statistic = b.statistic;
         } catch (const std::exception& e) {
@@ -1259,7 +1302,13 @@ void MainWindow::recomputeInBackground()
     }
     std::shared_ptr<StudyResults> base = m_results;
     auto copy = std::make_shared<StudyResults>(*m_results);
-    const Study study = m_doc->study();
+    Study study;
+    try {
+        study = studyForRun();
+    } catch (const std::exception& e) {
+        appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
+        return;
+    }
     auto clock = std::make_shared<QElapsedTimer>();
     clock->start();
     QPointer<MainWindow> self(this);

@@ -8,6 +8,7 @@
 #include <QMainWindow>
 
 #include <memory>
+#include <string>
 
 class QLabel;
 class QPlainTextEdit;
@@ -127,6 +128,9 @@ private:
     /// sea state / statistic -> recomputeStatistics() in the background (no panel solve);
     /// anything else -> the results are marked out of date.
     void updateResultsAfterEdit();
+    /// The study with unsaved vessel edits (StudyDocument::effectiveStudy); throws davit::Error.
+    davit::Study studyForRun() const;
+    std::string vesselsSignature() const;
     void recomputeInBackground();
     /// One line: where the hydrodynamics came from, timings, operable fractions.
     QString resultsInfoText() const;
@@ -181,7 +185,8 @@ private:
     QTimer* m_whatIfTimer = nullptr;
     VesselEditor* m_vesselEditor = nullptr;
     QWidget* m_vesselWindow = nullptr;
-    QString m_whatIfNote; ///< how the shown results were last updated
+    QString m_whatIfNote;        ///< how the shown results were last updated
+    std::string m_runVessels;    ///< vessels (JSON) as the last run used them
     bool m_resultsStale = false; ///< the study differs from the run beyond sea/limits
 };
 

@@ -142,6 +142,7 @@ private slots:
     void limitEditRedrawsWithoutSolving();
     void seaStateRecomputesWithoutPanelSolve();
     void secondRunFromCache();
+    void unsavedVesselEditIsRun();
     void cacheViewListsPrunesClears();
     void frequencyEditorEdits();
     void cleanupTestCase();
@@ -556,6 +557,30 @@ void TestResultsTab::secondRunFromCache()
     QVERIFY(sameValues(m_w->results()->statistics.rmsOf(Configuration::Interaction,
                                                         LarParameter::CraneTipVerticalAcceleration),
                        m_recomputed, 1e-9));
+}
+
+void TestResultsTab::unsavedVesselEditIsRun()
+{
+    // An unsaved vessel edit (in memory only) marks the results out of date, and Study > Run
+    // uses the edited vessel (StudyDocument::effectiveStudy), not the file on disk. A mass
+    // change keeps the hull and draft, so every panel solution still comes from the cache.
+    const double mass = m_w->results()->setup.boat.vessel.mass;
+    m_w->document()->editVessel(VesselRole::Boat, QStringLiteral("Boat mass"),
+                                QStringLiteral("mass"), [](Vessel& v) { v.mass *= 1.25; });
+    QVERIFY2(m_w->polarWidget()->infoText().contains(QStringLiteral("The study changed")),
+             qPrintable(m_w->polarWidget()->infoText()));
+    m_w->runStudy();
+    QVERIFY(m_w->waitIdle(180000));
+    QCOMPARE(m_w->results()->setup.boat.vessel.mass, mass * 1.25);
+    QCOMPARE(m_w->results()->solverCalls, 0);
+    QVERIFY(!m_w->polarWidget()->infoText().contains(QStringLiteral("The study changed")));
+    // Back to the saved mass: the shown run (edited mass) is now out of date again.
+    m_w->document()->editVessel(VesselRole::Boat, QStringLiteral("Boat mass"),
+                                QStringLiteral("mass"), [mass](Vessel& v) { v.mass = mass; });
+    QVERIFY(m_w->polarWidget()->infoText().contains(QStringLiteral("The study changed")));
+    m_w->runStudy();
+    QVERIFY(m_w->waitIdle(180000));
+    QCOMPARE(m_w->results()->setup.boat.vessel.mass, mass);
 }
 
 void TestResultsTab::cacheViewListsPrunesClears()
