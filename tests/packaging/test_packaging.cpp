@@ -5,23 +5,30 @@
 // the AppStream metadata pass desktop-file-validate and appstreamcli validate; the MIME type
 // is compiled by update-mime-database; the icon PNGs have their nominal sizes.
 //
-// The headless run uses a reduced copy of the installed demo study (2 speeds x 4 headings x
-// 3 wave frequencies, panel method at 2 frequencies) so that the whole pipeline (panel method
-// of the pair and of each vessel alone, motions, statistics, plots) runs in well under a
-// minute; the full demo study takes many minutes and is what `make demo` runs.
+// The headless run is the bundled demo study itself, run twice from the unpacked tree with the
+// user's default cache: from scratch (the panel method of the pair and of each vessel alone,
+// motions, statistics, plots: minutes, see tests/packaging/CMakeLists.txt) and again from the
+// cache (seconds, byte-identical polar grids, nothing computed).
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMap>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 namespace {
+
+/// One davit-cli run of the demo study (ctest's TIMEOUT bounds the whole test).
+constexpr int kDemoTimeoutMs = 2100 * 1000;
 
 struct Run {
     int code = -1;
@@ -149,6 +156,8 @@ private slots:
             QStringLiteral("./usr/share/man/man1/davit-cli.1.gz"),
             QStringLiteral("./usr/share/man/man1/davit.1.gz"),
             QStringLiteral("./usr/share/doc/davit/CHANGELOG.md"),
+            QStringLiteral("./usr/share/doc/davit/copyright"),
+            QStringLiteral("./usr/share/davit/hulls/s175/LICENSE-MSS-MIT.txt"),
         };
         for (const QString& path : expected)
             QVERIFY2(r.out.contains(QLatin1Char(' ') + path + QLatin1Char('\n')),
@@ -163,6 +172,25 @@ private slots:
             const QString path = QDir::cleanPath(usr(QStringLiteral("share/davit/demo/")) + rel);
             QVERIFY2(QFile::exists(path), qPrintable(path + QStringLiteral(" is missing")));
         }
+    }
+
+    void licenceIsStated()
+    {
+        // GPL-3.0-or-later (Qt Charts is GPL-3 for open source): Debian copyright file
+        // (machine-readable format) and AppStream project_license.
+        QFile copyright(usr(QStringLiteral("share/doc/davit/copyright")));
+        QVERIFY(copyright.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(copyright.readAll());
+        QVERIFY(text.startsWith(QStringLiteral(
+            "Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/")));
+        QVERIFY(text.contains(QStringLiteral("Files: *\n")));
+        QVERIFY(text.contains(QStringLiteral("License: GPL-3+\n")));
+        QVERIFY(text.contains(QStringLiteral("/usr/share/common-licenses/GPL-3")));
+        QFile meta(usr(QStringLiteral("share/metainfo/%1.metainfo.xml").arg(m_appId)));
+        QVERIFY(meta.open(QIODevice::ReadOnly));
+        QVERIFY(
+            QString::fromUtf8(meta.readAll())
+                .contains(QStringLiteral("<project_license>GPL-3.0-or-later</project_license>")));
     }
 
     void programsRunFromTheUnpackedTree()
@@ -215,69 +243,131 @@ private slots:
                  qPrintable(describe(missing)));
     }
 
-    void reducedDemoStudyRunsHeadless()
+    /// The polar CSVs of a run: file name -> content; every value row finite.
+    static QMap<QString, QByteArray> polarCsvs(const QString& out, int expectedRows)
     {
-        // A reduced copy of the installed demo study: same vessels, placement and sea, fewer
-        // speeds, headings and frequencies.
-        QFile demo(usr(QStringLiteral("share/davit/demo/demo.davit")));
-        QVERIFY(demo.open(QIODevice::ReadOnly));
-        QJsonObject s = QJsonDocument::fromJson(demo.readAll()).object();
-        const QString demoDir = usr(QStringLiteral("share/davit/demo/"));
-        for (const char* key : {"ship", "boat"})
-            s[QLatin1String(key)] =
-                QDir::cleanPath(demoDir + s.value(QLatin1String(key)).toString());
-        s[QStringLiteral("speeds_kn")] = QJsonArray{0, 4};
-        s[QStringLiteral("headings_deg")] = QJsonArray{0, 90, 180, 270};
-        s[QStringLiteral("omega_rad_s")] = QJsonArray{0.6, 0.9, 1.2};
-        // Panel method at 0.6 and 1.2 rad/s only (motions interpolate and hold the
-        // coefficients beyond): a smoke run of the installed pipeline, not an accurate answer
-        // (the demo's own grid is 0.1 rad/s up to 4 rad/s).
-        QJsonObject hydro = s.value(QStringLiteral("hydro")).toObject();
-        hydro[QStringLiteral("omega_e_max_rad_s")] = 1.2;
-        hydro[QStringLiteral("omega_e_step_rad_s")] = 0.6;
-        s[QStringLiteral("hydro")] = hydro;
-        const QString studyPath = m_tmp.filePath(QStringLiteral("reduced.davit"));
-        QFile f(studyPath);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(QJsonDocument(s).toJson());
-        f.close();
+        QMap<QString, QByteArray> files;
+        const QDir dir(out + QStringLiteral("/polar"));
+        for (const QString& name : dir.entryList({QStringLiteral("*.csv")}, QDir::Files)) {
+            QFile f(dir.filePath(name));
+            if (!f.open(QIODevice::ReadOnly))
+                continue;
+            const QByteArray text = f.readAll();
+            files.insert(name, text);
+            int rows = 0;
+            bool header = false;
+            for (const QByteArray& line : text.split('\n')) {
+                if (line.isEmpty() || line.startsWith('#'))
+                    continue;
+                if (!header) { // speed_kn,heading_deg,value
+                    header = true;
+                    continue;
+                }
+                const QList<QByteArray> cells = line.split(',');
+                bool ok = cells.size() == 3;
+                for (const QByteArray& c : cells) {
+                    bool number = false;
+                    const double v = c.toDouble(&number);
+                    ok = ok && number && std::isfinite(v);
+                }
+                if (!ok)
+                    qWarning("%s: not three finite numbers: %s", qPrintable(name), line.data());
+                rows += ok ? 1 : 1000000; // a bad row makes the count fail below
+            }
+            if (rows != expectedRows)
+                files.insert(name, QByteArray("bad rows: ") + QByteArray::number(rows));
+        }
+        return files;
+    }
 
-        const QString out = m_tmp.filePath(QStringLiteral("out"));
-        const QProcessEnvironment env = userEnvironment(m_tmp.filePath(QStringLiteral("home")));
+    void demoStudyRunsHeadless()
+    {
+        // The bundled demo study itself (frigate + RHIB, 13 speeds x 24 headings x 37 wave
+        // frequencies, panel method at 30 frequencies per configuration) from the unpacked
+        // tree, headless, with the user's default cache (XDG_CACHE_HOME of the temporary home):
+        // first from scratch, then again from that cache.
+        const QString study = usr(QStringLiteral("share/davit/demo/demo.davit"));
+        const QString home = m_tmp.filePath(QStringLiteral("home"));
+        const QProcessEnvironment env = userEnvironment(home);
+        const QString cli = usr(QStringLiteral("bin/davit-cli"));
+        const QString out1 = m_tmp.filePath(QStringLiteral("demo1"));
+        const QString out2 = m_tmp.filePath(QStringLiteral("demo2"));
+        const QString cache = home + QStringLiteral("/.cache/davit/cache.sqlite");
+        // DAVIT_TEST_SEED_CACHE=FILE: start from a copy of a cache that already holds the demo
+        // (e.g. make demo's ~/.cache/davit/cache.sqlite) instead of from scratch; the package is
+        // then checked the same way except for the speed-up of the second run.
+        const QString seed = qEnvironmentVariable("DAVIT_TEST_SEED_CACHE");
+        const bool seeded = !seed.isEmpty() && QFile::exists(seed);
+        if (seeded) {
+            QVERIFY(QDir().mkpath(home + QStringLiteral("/.cache/davit")));
+            QVERIFY2(QFile::copy(seed, cache), qPrintable(seed));
+            qInfo("first run starts from a copy of %s", qPrintable(seed));
+        }
         QElapsedTimer t;
         t.start();
-        const Run r = run(usr(QStringLiteral("bin/davit-cli")),
-                          {QStringLiteral("run"), studyPath, QStringLiteral("--out"), out,
-                           QStringLiteral("--no-cache")},
-                          150000, env);
-        qInfo("davit-cli run on the reduced demo study: %.1f s", t.elapsed() / 1000.0);
-        QVERIFY2(r.code == 0, qPrintable(describe(r)));
+        const Run first = run(cli, {QStringLiteral("run"), study, QStringLiteral("--out"), out1},
+                              kDemoTimeoutMs, env);
+        const double s1 = t.elapsed() / 1000.0;
+        qInfo("davit-cli run on the demo study from the package, from scratch: %.1f s", s1);
+        QVERIFY2(first.code == 0, qPrintable(describe(first)));
+        QVERIFY2(QFile::exists(cache), qPrintable(cache));
+        t.restart();
+        const Run second = run(cli, {QStringLiteral("run"), study, QStringLiteral("--out"), out2},
+                               kDemoTimeoutMs, env);
+        const double s2 = t.elapsed() / 1000.0;
+        qInfo("again with the cache (%.1f MB): %.1f s (%.0fx faster)",
+              QFileInfo(cache).size() / 1e6, s2, s1 / s2);
+        QVERIFY2(second.code == 0, qPrintable(describe(second)));
 
-        QFile summaryFile(out + QStringLiteral("/summary.json"));
+        for (const QString& out : {out1, out2}) {
+            QFile summaryFile(out + QStringLiteral("/summary.json"));
+            QVERIFY2(summaryFile.open(QIODevice::ReadOnly), qPrintable(out));
+            const QJsonObject summary = QJsonDocument::fromJson(summaryFile.readAll()).object();
+            QCOMPARE(summary.value(QStringLiteral("davit_version")).toString(),
+                     QStringLiteral(DAVIT_VERSION_STRING));
+            QCOMPARE(summary.value(QStringLiteral("study")).toString(), study);
+            QCOMPARE(summary.value(QStringLiteral("cache")).toString(), cache);
+            // The nine quantities (seven parameters of conventions.md + both rolls), each alone,
+            // with interaction and their difference; every cell of 13 x 24 finite.
+            const QJsonArray params = summary.value(QStringLiteral("parameters")).toArray();
+            QCOMPARE(params.size(), 27);
+            for (const QJsonValue& p : params) {
+                const QJsonObject o = p.toObject();
+                const QString stem = o.value(QStringLiteral("parameter")).toString() +
+                                     QLatin1Char('_') +
+                                     o.value(QStringLiteral("configuration")).toString();
+                QCOMPARE(o.value(QStringLiteral("summary"))
+                             .toObject()
+                             .value(QStringLiteral("finite_cells"))
+                             .toInt(),
+                         13 * 24);
+                for (const char* ext : {".csv", ".png", ".svg"})
+                    QVERIFY2(
+                        QFile::exists(out + QStringLiteral("/polar/") + stem + QLatin1String(ext)),
+                        qPrintable(stem + QLatin1String(ext)));
+            }
+        }
+        const auto csv1 = polarCsvs(out1, 13 * 24);
+        const auto csv2 = polarCsvs(out2, 13 * 24);
+        QCOMPARE(csv1.size(), 27);
+        for (auto it = csv1.cbegin(); it != csv1.cend(); ++it)
+            QVERIFY2(!it.value().startsWith("bad rows"),
+                     qPrintable(it.key() + QStringLiteral(": ") + QString::fromUtf8(it.value())));
+        // The second run computed nothing and wrote the same grids byte for byte.
+        QVERIFY(csv1 == csv2);
+        QFile summaryFile(out2 + QStringLiteral("/summary.json"));
         QVERIFY(summaryFile.open(QIODevice::ReadOnly));
         const QJsonObject summary = QJsonDocument::fromJson(summaryFile.readAll()).object();
-        QCOMPARE(summary.value(QStringLiteral("davit_version")).toString(),
-                 QStringLiteral(DAVIT_VERSION_STRING));
-        const QJsonArray params = summary.value(QStringLiteral("parameters")).toArray();
-        // Seven launch-and-recovery parameters (conventions.md), each alone and with
-        // interaction at least.
-        QVERIFY2(params.size() >= 14, qPrintable(QString::number(params.size())));
-        for (const QJsonValue& p : params) {
-            const QJsonObject o = p.toObject();
-            const QString stem = o.value(QStringLiteral("parameter")).toString() +
-                                 QLatin1Char('_') +
-                                 o.value(QStringLiteral("configuration")).toString();
-            const QString csv = out + QStringLiteral("/polar/") + stem + QStringLiteral(".csv");
-            QVERIFY2(QFile::exists(csv), qPrintable(csv));
-            const QImage png(out + QStringLiteral("/polar/") + stem + QStringLiteral(".png"));
-            QVERIFY2(!png.isNull(), qPrintable(stem + QStringLiteral(".png")));
-            // Every cell of the 2 x 4 grid holds a finite value.
-            QCOMPARE(o.value(QStringLiteral("summary"))
-                         .toObject()
-                         .value(QStringLiteral("finite_cells"))
-                         .toInt(),
-                     8);
-        }
+        QCOMPARE(summary.value(QStringLiteral("solver_calls")).toInt(-1), 0);
+        QCOMPARE(summary.value(QStringLiteral("motion_solves")).toInt(-1), 0);
+        const QJsonArray results = summary.value(QStringLiteral("results")).toArray();
+        QCOMPARE(results.size(), 5); // motions x 3, statistics, polar grids
+        for (const QJsonValue& r : results)
+            QCOMPARE(r.toObject().value(QStringLiteral("source")).toString(),
+                     QStringLiteral("from cache"));
+        // Issue 9: at least 10x faster with the cache.
+        if (!seeded)
+            QVERIFY2(s1 >= 10.0 * s2, qPrintable(QStringLiteral("%1 s vs %2 s").arg(s1).arg(s2)));
     }
 
     void desktopEntryValidates()
