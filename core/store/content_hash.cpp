@@ -339,6 +339,13 @@ std::string panelSolutionKey(const std::vector<HydroBody>& bodies, const HydroOp
     h.field("useLids").add(options.useLids).field("useSymmetry").add(options.useSymmetry);
     h.field("computeLimits").add(options.computeLimits);
     h.field("gapDamping").add(options.gapDamping);
+    if (options.gapDamping > 0.0) // keys of runs without a lid stay as they were
+        h.field("gapWidth").add(options.gapWidth).field("gapPanelSize").add(options.gapPanelSize);
+    if (!options.velocityPoints.empty()) {
+        h.field("velocityPoints").add(options.velocityPoints.size());
+        for (const auto& p : options.velocityPoints)
+            h.add(p);
+    }
     h.field("solverVersion").add(solverVersion);
     return h.hex();
 }

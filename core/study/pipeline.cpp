@@ -165,7 +165,7 @@ std::vector<HydroBody> StudySetup::boatBodies() const
     return {makeBody(boat, boatPosition, boatYaw, study.hydro.lids)};
 }
 
-HydroOptions StudySetup::hydroOptions(bool withFieldPoint) const
+HydroOptions StudySetup::hydroOptions(bool withFieldPoint, bool pair) const
 {
     HydroOptions o;
     o.omegas = hydroOmegas;
@@ -175,6 +175,7 @@ HydroOptions StudySetup::hydroOptions(bool withFieldPoint) const
     o.useLids = study.hydro.lids;
     o.useSymmetry = true;
     o.computeLimits = true;
+    o.gapDamping = pair ? study.hydro.gapDamping : 0.0;
     if (withFieldPoint)
         o.fieldPoints = {surfacePointBelowP};
     return o;
@@ -728,8 +729,8 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
     r.provenance.resize(3);
     {
         SubFeedback fb(feedback, 0.0, p1);
-        r.pair = solveConfiguration("pair", r.setup.pairBodies(), r.setup.hydroOptions(true), c, fb,
-                                    r.provenance[0], r.solverCalls);
+        r.pair = solveConfiguration("pair", r.setup.pairBodies(), r.setup.hydroOptions(true, true),
+                                    c, fb, r.provenance[0], r.solverCalls);
     }
     {
         SubFeedback fb(feedback, p1, p2);
@@ -818,7 +819,7 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     const double p1 = wPair / total, p2 = p1 + wShip / total;
     {
         SubFeedback fb(feedback, 0.0, p1);
-        solveConfiguration("pair", setup.pairBodies(), setup.hydroOptions(true), &cache, fb,
+        solveConfiguration("pair", setup.pairBodies(), setup.hydroOptions(true, true), &cache, fb,
                            rep.provenance[0], rep.solverCalls);
     }
     {

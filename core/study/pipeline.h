@@ -70,7 +70,8 @@ struct StudySetup {
     std::vector<HydroBody> pairBodies() const;
     std::vector<HydroBody> shipBodies() const;
     std::vector<HydroBody> boatBodies() const;
-    HydroOptions hydroOptions(bool withFieldPoint) const;
+    /// `pair`: the two-body problem, the only one that takes the study's gap damping lid.
+    HydroOptions hydroOptions(bool withFieldPoint, bool pair = false) const;
 };
 
 /// Loads the vessels and hulls, clips and lids them, places the boat beside the ship

@@ -133,6 +133,9 @@ void Study::validate() const
     DAVIT_REQUIRE(hydro.omegaEStep > 0.005 && hydro.omegaEStep <= 1,
                   "encounter frequency step out of range", std::to_string(hydro.omegaEStep),
                   "0.005 .. 1 rad/s", "fix hydro.omega_e_step_rad_s");
+    DAVIT_REQUIRE(std::isfinite(hydro.gapDamping) && hydro.gapDamping >= 0 && hydro.gapDamping <= 1,
+                  "gap damping out of range", std::to_string(hydro.gapDamping),
+                  "0 (off) .. 1, typically 0.01 .. 0.1", "fix hydro.gap_damping");
     for (const auto& [name, value] : limits)
         DAVIT_REQUIRE(std::isfinite(value) && value > 0, "limit must be positive",
                       name + " = " + std::to_string(value), "> 0",
@@ -213,6 +216,7 @@ Study studyFromJson(const std::string& text, const fs::path& file)
         }
         s.hydro.omegaEMax = number(h, "omega_e_max_rad_s", s.hydro.omegaEMax, file, "hydro.");
         s.hydro.omegaEStep = number(h, "omega_e_step_rad_s", s.hydro.omegaEStep, file, "hydro.");
+        s.hydro.gapDamping = number(h, "gap_damping", s.hydro.gapDamping, file, "hydro.");
     }
     try {
         s.validate();
@@ -281,6 +285,8 @@ std::string studyToJson(const Study& s, const fs::path& relativeTo)
     j["hydro"] = {{"lids", s.hydro.lids},
                   {"omega_e_max_rad_s", s.hydro.omegaEMax},
                   {"omega_e_step_rad_s", s.hydro.omegaEStep}};
+    if (s.hydro.gapDamping != 0.0)
+        j["hydro"]["gap_damping"] = s.hydro.gapDamping;
     return j.dump(2) + "\n";
 }
 

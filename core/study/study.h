@@ -58,6 +58,10 @@ struct HydroSettings {
     bool lids = true;
     double omegaEMax = 4.0;  ///< rad/s, highest encounter frequency solved by the panel method
     double omegaEStep = 0.1; ///< rad/s, spacing of the panel-method frequency grid
+    /// Gap damping lid ε (dimensionless, 0 = off, typical 0.01–0.1): the free-surface condition
+    /// ∂φ/∂z = K(1 − iε)φ on a strip between the two hulls damps the potential-flow gap
+    /// resonance (Chen 2005; hydro/bem/solver.h HydroOptions::gapDamping). Pair only.
+    double gapDamping = 0.0;
 };
 
 struct Study {

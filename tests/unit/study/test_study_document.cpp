@@ -1,6 +1,7 @@
 // The study document: reading the bundled demo, round trip, and clear errors on bad input.
 #include "base/error.h"
 #include "base/units.h"
+#include "study/pipeline.h"
 #include "study/study.h"
 
 #include <QtTest>
@@ -56,12 +57,14 @@ private slots:
         s.placement.gap = 2.25;
         s.placement.side = BoatSide::Port;
         s.limits["boat_roll"] = 6.0;
+        s.hydro.gapDamping = 0.05;
         const fs::path out = tempDir() / "copy.davit";
         writeStudy(s, out);
         const Study t = readStudy(out);
         QCOMPARE(t.placement.gap, 2.25);
         QCOMPARE(t.placement.side, BoatSide::Port);
         QCOMPARE(t.limits.at("boat_roll"), 6.0);
+        QCOMPARE(t.hydro.gapDamping, 0.05);
         QCOMPARE(t.ship, s.ship); // relative path written, resolved again
         QCOMPARE(t.headings.size(), s.headings.size());
         for (std::size_t i = 0; i < s.headings.size(); ++i)
@@ -92,6 +95,9 @@ private slots:
                                << "omega_rad_s";
         QTest::newRow("unsorted") << QString::fromStdString(minimal(R"(,"omega_rad_s":[1,0.5,2])"))
                                   << "increase";
+        QTest::newRow("gap damping")
+            << QString::fromStdString(minimal(R"(,"hydro":{"gap_damping":1.5})"))
+            << "hydro.gap_damping";
         QTest::newRow("statistic")
             << QString::fromStdString(minimal(R"(,"statistic":"max")")) << "statistic";
     }
@@ -109,6 +115,18 @@ private slots:
             QVERIFY2(what.find(expected.toStdString()) != std::string::npos, what.c_str());
             QVERIFY2(what.find("bad.davit") != std::string::npos, what.c_str());
         }
+    }
+    void gapDampingReachesThePairOnly()
+    {
+        // The study's gap damping lid goes to the two-body problem; the single bodies have no
+        // gap (the solver would ignore it with a warning, and their cache keys stay unchanged).
+        Study s = readStudy(fs::path(DAVIT_RESOURCES) / "demo" / "demo.davit");
+        QCOMPARE(s.hydro.gapDamping, 0.0); // off by default
+        s.hydro.gapDamping = 0.05;
+        const StudySetup setup = prepareStudy(s);
+        QCOMPARE(setup.hydroOptions(true, true).gapDamping, 0.05);
+        QCOMPARE(setup.hydroOptions(true).gapDamping, 0.0);
+        QCOMPARE(setup.hydroOptions(false).gapDamping, 0.0);
     }
     void missingFileIsAFileError()
     {
