@@ -35,6 +35,12 @@
 #include <cstdio>
 #include <limits>
 
+extern "C" void zgemm_(const char* transa, const char* transb, const int* m, const int* n,
+                       const int* k, const std::complex<double>* alpha,
+                       const std::complex<double>* a, const int* lda, const std::complex<double>* b,
+                       const int* ldb, const std::complex<double>* beta, std::complex<double>* c,
+                       const int* ldc, std::size_t transaLen, std::size_t transbLen);
+
 namespace davit {
 
 namespace {
@@ -581,6 +587,26 @@ void velocityPoints(const Problem& pb, const HydroOptions& opt, double omega,
         throw NumericalError("velocity points hold NaN or Inf at ω = " + fmt(omega) + " rad/s");
 }
 
+/// b.middleRows(r0, rows of sBlk) = sBlk.leftCols(nH) * sigP by BLAS zgemm (OpenBLAS, threaded):
+/// the right-hand-side product of the potential formulation, nR x nH x (G m) complex
+/// multiply-adds per frequency, ran at Eigen's SSE2 rate (about a quarter of the frequency's
+/// CPU time at 1000-2000 unknowns) before. sBlk is row-major (leading dimension = its columns),
+/// read as the transpose of a column-major block.
+void blockTimesSigma(const RowMatrixXcd& sBlk, int nH, const Eigen::MatrixXcd& sigP,
+                     Eigen::MatrixXcd& b, int r0)
+{
+    const int rows = static_cast<int>(sBlk.rows()), cols = static_cast<int>(sigP.cols());
+    const int lda = static_cast<int>(sBlk.cols()), ldb = static_cast<int>(sigP.rows());
+    const int ldc = static_cast<int>(b.rows());
+    DAVIT_ASSERT(sigP.rows() == nH && b.cols() == sigP.cols() && nH <= sBlk.cols());
+    if (rows == 0 || cols == 0)
+        return;
+    const cd one = 1.0, zero = 0.0;
+    const char ta = 'T', tb = 'N';
+    zgemm_(&ta, &tb, &rows, &cols, &nH, &one, sBlk.data(), &lda, sigP.data(), &ldb, &zero,
+           &b(r0, 0), &ldc, 1, 1);
+}
+
 void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints& fp,
                     const HydroOptions& opt, double omega, HydroFrequencyResult& out,
                     HydroTimings& tm, Accumulated& acc, Feedback& fb, double p0, double p1,
@@ -713,7 +739,7 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                 }
             });
         errors.rethrow("wave influence assembly at ω = " + fmt(omega) + " rad/s");
-        b.middleRows(r0, nb).noalias() = sBlk.leftCols(nH) * sigP;
+        blockTimesSigma(sBlk, nH, sigP, b, r0);
         fb.progress(p0 + 0.8 * (p1 - p0) * double(r0 + nb) / double(nR));
     }
     for (const auto& a : lt)
