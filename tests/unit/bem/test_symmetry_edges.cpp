@@ -21,6 +21,7 @@
 // Bodies: box 10 x 10 x 5 m (the 10 m box of the Aquaplus two-box case), vertical cylinder of
 // radius 5 m and draft 5 m; lids at z = 0; ρ = 1000, g = 9.81; ω = 1.30 rad/s (the frequency of
 // the largest asymmetry in the two-box test) and, for the cylinder, 1.52 and 1.74 rad/s.
+#include "../../regression/two_boxes/box_mesh.h"
 #include "bem_test_meshes.h"
 
 #include "base/feedback.h"
@@ -38,64 +39,11 @@ using namespace davit;
 
 namespace {
 
-/// Grid coordinates in [0, 1] with n intervals: uniform (grade 0) or cosine spacing (grade 1)
-/// toward both ends (both = true) or toward 0 only.
-std::vector<double> spacing(int n, double grade, bool both)
-{
-    std::vector<double> t(static_cast<std::size_t>(n) + 1);
-    for (int k = 0; k <= n; ++k) {
-        const double u = double(k) / n;
-        const double c = both ? 0.5 * (1.0 - std::cos(std::numbers::pi * u))
-                              : 1.0 - std::cos(0.5 * std::numbers::pi * u);
-        t[static_cast<std::size_t>(k)] = (1.0 - grade) * u + grade * c;
-    }
-    return t;
-}
-
-void addGrid(std::vector<Eigen::Vector3d>& v, std::vector<Panel>& panels, const Eigen::Vector3d& p0,
-             const Eigen::Vector3d& u, const Eigen::Vector3d& w, const std::vector<double>& tu,
-             const std::vector<double>& tw, PanelKind kind)
-{
-    // Quad (a,b),(a+1,b),(a+1,b+1),(a,b+1): normal along u x w.
-    const int nu = static_cast<int>(tu.size()) - 1, nw = static_cast<int>(tw.size()) - 1;
-    const int base = static_cast<int>(v.size());
-    for (int b = 0; b <= nw; ++b)
-        for (int a = 0; a <= nu; ++a)
-            v.push_back(p0 + u * tu[static_cast<std::size_t>(a)] +
-                        w * tw[static_cast<std::size_t>(b)]);
-    const auto id = [&](int a, int b) { return base + b * (nu + 1) + a; };
-    for (int b = 0; b < nw; ++b)
-        for (int a = 0; a < nu; ++a) {
-            Panel p;
-            p.vertices = {id(a, b), id(a + 1, b), id(a + 1, b + 1), id(a, b + 1)};
-            p.kind = kind;
-            panels.push_back(p);
-        }
-}
-
-/// Box L x B x T (body axes, waterplane centre at the origin) with about h-sized panels, lid at
-/// z = 0. grade 1: cosine spacing toward the four bottom edges and the four vertical edges (x and
-/// y toward both ends, z toward the bottom only; grading toward the waterline does not help).
+/// The box of the two-box regression test (tests/regression/two_boxes/box_mesh.h) with its lid:
+/// regular grid for grade 0, cosine spacing toward the bottom and vertical edges for grade 1.
 PanelMesh box(double L, double B, double T, double h, double grade)
 {
-    const int nx = std::max(1, static_cast<int>(std::lround(L / h)));
-    const int ny = std::max(1, static_cast<int>(std::lround(B / h)));
-    const int nz = std::max(1, static_cast<int>(std::lround(T / h)));
-    const auto tx = spacing(nx, grade, true), ty = spacing(ny, grade, true);
-    const auto tz = spacing(nz, grade, false); // from the bottom (0) up to the waterline (1)
-    std::vector<Eigen::Vector3d> v;
-    std::vector<Panel> p;
-    const Eigen::Vector3d ex(L, 0, 0), ey(0, B, 0), ez(0, 0, T);
-    const double x0 = -L / 2, y0 = -B / 2;
-    addGrid(v, p, {x0, y0, -T}, ey, ex, ty, tx, PanelKind::WetHull);  // bottom, -z
-    addGrid(v, p, {-x0, y0, -T}, ey, ez, ty, tz, PanelKind::WetHull); // x = +L/2
-    addGrid(v, p, {x0, y0, -T}, ez, ey, tz, ty, PanelKind::WetHull);  // x = -L/2
-    addGrid(v, p, {x0, -y0, -T}, ez, ex, tz, tx, PanelKind::WetHull); // y = +B/2
-    addGrid(v, p, {x0, y0, -T}, ex, ez, tx, tz, PanelKind::WetHull);  // y = -B/2
-    addGrid(v, p, {x0, y0, 0.0}, ex, ey, tx, ty, PanelKind::Lid);     // z = 0, +z
-    PanelMesh m(std::move(v), std::move(p));
-    mergeCoincidentVertices(m, 1e-9 * std::max({L, B, T}));
-    return m;
+    return test::box(L, B, T, h, true, grade);
 }
 
 /// Vertical cylinder radius R, draft T, bottom rim rounded with radius rb (0: sharp), panels
