@@ -134,9 +134,13 @@ private slots:
         std::ifstream in(kExpected);
         QVERIFY2(in.good(), "tests/regression/s175/expected_raos.csv missing");
         // Tolerance: 2 % of the largest value of each curve (speed, heading, quantity), so that
-        // mesh-level changes of the panel method pass and convention errors do not.
+        // mesh-level changes of the panel method pass and convention errors do not. A curve that
+        // is zero by symmetry (roll in head or following seas: 1e-13 of the beam-sea roll) holds
+        // only rounding noise, so its scale is at least 1e-3 of the largest value of that
+        // quantity at that speed over all headings.
         std::map<std::string, Row> want;
         std::map<std::string, Row> peak;
+        std::map<std::string, Row> speedPeak;
         std::string line;
         while (std::getline(in, line)) {
             if (line.empty() || line[0] == '#' || line[0] == 's')
@@ -153,12 +157,19 @@ private slots:
             p.heave = std::max(p.heave, r.heave);
             p.pitch = std::max(p.pitch, r.pitch);
             p.roll = std::max(p.roll, r.roll);
+            Row& sp = speedPeak[c[0]];
+            sp.heave = std::max(sp.heave, r.heave);
+            sp.pitch = std::max(sp.pitch, r.pitch);
+            sp.roll = std::max(sp.roll, r.roll);
         }
         QCOMPARE(want.size(), got.size());
         for (const auto& [key, w] : want) {
             QVERIFY2(got.count(key), key.c_str());
             const Row& g = got[key];
-            const Row& p = peak[key.substr(0, key.rfind(','))];
+            const Row& pc = peak[key.substr(0, key.rfind(','))];
+            const Row& ps = speedPeak[key.substr(0, key.find(','))];
+            const Row p{std::max(pc.heave, 1e-3 * ps.heave), std::max(pc.pitch, 1e-3 * ps.pitch),
+                        std::max(pc.roll, 1e-3 * ps.roll)};
             QVERIFY2(std::abs(g.heave - w.heave) <= 0.02 * p.heave, key.c_str());
             QVERIFY2(std::abs(g.pitch - w.pitch) <= 0.02 * p.pitch, key.c_str());
             QVERIFY2(std::abs(g.roll - w.roll) <= 0.02 * p.roll, key.c_str());
