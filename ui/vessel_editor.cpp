@@ -1,5 +1,7 @@
 #include "vessel_editor.h"
 
+#include <optional>
+
 #include "background_task.h"
 
 #include "base/error.h"
@@ -140,13 +142,10 @@ VesselEditor::VesselEditor(StudyDocument* doc, QWidget* parent) : QWidget(parent
             refresh();
             return;
         }
-        Vessel cur;
-        try {
-            cur = m_doc->vessel(m_role);
-        } catch (const std::exception& e) {
-            showError(QString::fromUtf8(e.what()));
+        const std::optional<Vessel> current = currentVessel();
+        if (!current)
             return;
-        }
+        const Vessel& cur = *current;
         const std::optional<double> want = t.isEmpty() ? std::nullopt : std::optional<double>(x);
         if (cur.targetRollPeriod == want)
             return;
@@ -512,13 +511,10 @@ void VesselEditor::appendageChanged(int row, int column)
 void VesselEditor::addAppendage()
 {
     const Kind kind = static_cast<Kind>(m_appendageKind->currentIndex());
-    Vessel cur;
-    try {
-        cur = m_doc->vessel(m_role);
-    } catch (const std::exception& e) {
-        showError(QString::fromUtf8(e.what()));
+    const std::optional<Vessel> current = currentVessel();
+    if (!current)
         return;
-    }
+    const Vessel& cur = *current;
     if (kind == Kind::Skeg && cur.appendages.skeg) {
         showError(tr("%1 already has a skeg (a vessel has at most one): edit it in the table")
                       .arg(QString::fromStdString(cur.name)));
@@ -594,13 +590,10 @@ void VesselEditor::pointChanged(int row, int column)
             refresh();
             return;
         }
-        Vessel cur;
-        try {
-            cur = m_doc->vessel(m_role);
-        } catch (const std::exception& e) {
-            showError(QString::fromUtf8(e.what()));
+        const std::optional<Vessel> current = currentVessel();
+        if (!current)
             return;
-        }
+        const Vessel& cur = *current;
         if (cur.points.count(newName)) {
             showError(tr("points: there is already a point named '%1'").arg(text));
             refresh();
@@ -625,15 +618,22 @@ void VesselEditor::pointChanged(int row, int column)
               [name, column, x](Vessel& v) { v.points.at(name)[column - 1] = x; });
 }
 
-void VesselEditor::addPoint()
+std::optional<Vessel> VesselEditor::currentVessel()
 {
-    Vessel cur;
     try {
-        cur = m_doc->vessel(m_role);
+        return m_doc->vessel(m_role);
     } catch (const std::exception& e) {
         showError(QString::fromUtf8(e.what()));
-        return;
+        return std::nullopt;
     }
+}
+
+void VesselEditor::addPoint()
+{
+    const std::optional<Vessel> current = currentVessel();
+    if (!current)
+        return;
+    const Vessel& cur = *current;
     std::string name = "point";
     for (int n = 2; cur.points.count(name); ++n)
         name = "point_" + std::to_string(n);

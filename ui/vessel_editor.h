@@ -16,6 +16,8 @@
 
 #include <QWidget>
 
+#include <optional>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -73,6 +75,8 @@ private:
     bool applyEdit(const QString& text, const QString& field,
                    const std::function<void(Vessel&)>& change);
     void showError(const QString& text);
+    /// The vessel being edited, or nullopt after showing why it cannot be read.
+    std::optional<Vessel> currentVessel();
     void appendageChanged(int row, int column);
     void pointChanged(int row, int column);
     void addAppendage();
