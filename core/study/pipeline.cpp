@@ -33,10 +33,16 @@ double secondsSince(Clock::time_point t0)
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// Revision of the panel method's numerics within a release: bump it whenever a change moves
+/// any computed coefficient (quadrature rules, tolerances, formulation), so that caches
+/// written by the earlier code are not reused. 2: 2 × 2 Gauss points for far panels with
+/// 0.25 < K·radius <= 1 (were 3 × 3).
+constexpr int kPanelMethodRevision = 2;
+
 /// Solver identity for cache keys: a change of the panel method must change this string.
 std::string solverVersion()
 {
-    return std::string("davit-bem/") + kVersion;
+    return std::string("davit-bem/") + kVersion + "/r" + std::to_string(kPanelMethodRevision);
 }
 
 StudyVessel loadVessel(const std::filesystem::path& file, double rho, double g)

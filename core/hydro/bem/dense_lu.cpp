@@ -1,6 +1,7 @@
 #include "hydro/bem/dense_lu.h"
 
 #include "base/error.h"
+#include "hydro/bem/workspace.h"
 
 #include <algorithm>
 #include <atomic>
@@ -239,8 +240,7 @@ template <typename Scalar> void DenseLu<Scalar>::factorise(Matrix&& a, bool tran
 {
     DAVIT_ASSERT(a.rows() == a.cols());
     m_a = std::move(a);
-    m_low.resize(0, 0);
-    m_lowPivots.clear();
+    m_lowPivots.clear(); // m_low keeps its allocation for reuse (release())
     m_transposed = transposed;
     m_mixed = false;
     m_lastCorrections = 0;
@@ -281,6 +281,10 @@ template <typename Scalar> void DenseLu<Scalar>::factorise(Matrix&& a, bool tran
                            !doubleForcedByEnvironment() && compMax > 0.0;
     if (wantMixed) {
         m_scale = powerOfTwoScale(compMax);
+        if (m_low.rows() != n || m_low.cols() != n) {
+            m_low.resize(n, n);
+            adviseHugePages(m_low.data(), sizeof(LowScalar) * std::size_t(n) * std::size_t(n));
+        }
         m_low = (m_a * Scalar(m_scale)).template cast<LowScalar>();
         m_lowPivots.assign(static_cast<std::size_t>(n), 0);
         int info = 0;

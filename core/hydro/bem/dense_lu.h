@@ -81,6 +81,19 @@ public:
     /// Refinement corrections of the last solve() (0 in double precision, or when the single
     /// precision solution already passed the test).
     int lastCorrections() const { return m_lastCorrections; }
+    /// Hands the stored matrix (original or factors) back to the caller and leaves the object
+    /// empty, keeping its single-precision buffer for the next factorise() of the same size:
+    /// a caller that factorises one matrix per frequency reuses both allocations (no
+    /// first-touch page faults per frequency).
+    Matrix release()
+    {
+        Matrix a = std::move(m_a);
+        m_a.resize(0, 0);
+        m_pivots.clear();
+        m_mixed = false;
+        m_rcond = 0.0;
+        return a;
+    }
     void clear()
     {
         m_a.resize(0, 0);

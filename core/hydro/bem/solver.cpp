@@ -24,6 +24,7 @@
 #include "hydro/bem/kernels.h"
 #include "hydro/bem/placement.h"
 #include "hydro/bem/symmetry.h"
+#include "hydro/bem/workspace.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -319,6 +320,26 @@ struct RankineStore {
     RowMatrixXd S, D;
 };
 
+/// Buffers of the per-frequency work, kept from one frequency to the next (same sizes): the
+/// systems, their LU (with its single-precision copy), one row block of S and D, the
+/// right-hand sides and the far pairs shared between blocks. Allocating them afresh for every
+/// frequency cost first-touch page faults of ~3 n² · 16 bytes per frequency.
+struct FrequencyWorkspace {
+    std::vector<Eigen::MatrixXcd> lt; ///< transposed system per character
+    bem::DenseLu<cd> lu;
+    RowMatrixXcd sBlk, dBlk;
+    Eigen::MatrixXcd b;
+    bem::HugeBuffer<bem::WaveValues> farStore;
+};
+
+template <typename M> void resizeHuge(M& m, Eigen::Index rows, Eigen::Index cols)
+{
+    if (m.rows() == rows && m.cols() == cols)
+        return;
+    m.resize(rows, cols);
+    bem::adviseHugePages(m.data(), sizeof(typename M::Scalar) * std::size_t(m.size()));
+}
+
 /// Hull-only real systems of the limits ω -> 0 (G = 1/r + 1/r₁) and ω -> ∞ (G = 1/r − 1/r₁).
 struct LimitSystems {
     std::vector<Eigen::MatrixXd> lt0, ltInf; ///< transposed system per character
@@ -339,8 +360,8 @@ void assembleRankine(const Problem& pb, bool limits, RankineStore& rs, LimitSyst
                      Feedback& fb, double p0, double p1)
 {
     const int n = pb.n(), nR = pb.nRep(), nRH = pb.nRepHull, G = pb.G(), nH = pb.nHull;
-    rs.S.resize(nR, n);
-    rs.D.resize(nR, n);
+    resizeHuge(rs.S, nR, n);
+    resizeHuge(rs.D, nR, n);
     Eigen::MatrixXd sigP;
     if (limits) {
         ls.lt0.assign(static_cast<std::size_t>(G), Eigen::MatrixXd::Zero(nRH, nRH));
@@ -592,25 +613,26 @@ void velocityPoints(const Problem& pb, const HydroOptions& opt, double omega,
 /// multiply-adds per frequency, ran at Eigen's SSE2 rate (about a quarter of the frequency's
 /// CPU time at 1000-2000 unknowns) before. sBlk is row-major (leading dimension = its columns),
 /// read as the transpose of a column-major block.
-void blockTimesSigma(const RowMatrixXcd& sBlk, int nH, const Eigen::MatrixXcd& sigP,
-                     Eigen::MatrixXcd& b, int r0)
+void blockTimesSigma(const RowMatrixXcd& sBlk, int row0, int rows, int nH,
+                     const Eigen::MatrixXcd& sigP, Eigen::MatrixXcd& b, int r0)
 {
-    const int rows = static_cast<int>(sBlk.rows()), cols = static_cast<int>(sigP.cols());
+    const int cols = static_cast<int>(sigP.cols());
     const int lda = static_cast<int>(sBlk.cols()), ldb = static_cast<int>(sigP.rows());
     const int ldc = static_cast<int>(b.rows());
-    DAVIT_ASSERT(sigP.rows() == nH && b.cols() == sigP.cols() && nH <= sBlk.cols());
+    DAVIT_ASSERT(sigP.rows() == nH && b.cols() == sigP.cols() && nH <= sBlk.cols() &&
+                 row0 + rows <= sBlk.rows());
     if (rows == 0 || cols == 0)
         return;
     const cd one = 1.0, zero = 0.0;
     const char ta = 'T', tb = 'N';
-    zgemm_(&ta, &tb, &rows, &cols, &nH, &one, sBlk.data(), &lda, sigP.data(), &ldb, &zero,
-           &b(r0, 0), &ldc, 1, 1);
+    zgemm_(&ta, &tb, &rows, &cols, &nH, &one, &sBlk(row0, 0), &lda, sigP.data(), &ldb, &zero,
+           &b(r0 + row0, 0), &ldc, 1, 1);
 }
 
 void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints& fp,
                     const HydroOptions& opt, double omega, HydroFrequencyResult& out,
                     HydroTimings& tm, Accumulated& acc, Feedback& fb, double p0, double p1,
-                    std::vector<bem::WaveValues>& farStore)
+                    FrequencyWorkspace& ws)
 {
     const double K = omega * omega / opt.g;
     const int n = pb.n(), nR = pb.nRep(), nRH = pb.nRepHull, G = pb.G(), nH = pb.nHull;
@@ -649,10 +671,13 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     const Eigen::MatrixXcd sigP = projectOnCharacters(pb, sigma);
 
     // Systems per character, stored transposed (row i of the system = column i).
-    std::vector<Eigen::MatrixXcd> lt(static_cast<std::size_t>(G));
+    std::vector<Eigen::MatrixXcd>& lt = ws.lt;
+    lt.resize(static_cast<std::size_t>(G));
     for (auto& a : lt)
-        a.resize(nR, nR);
-    Eigen::MatrixXcd b(nR, G * m);
+        resizeHuge(a, nR, nR); // every entry is written below
+    Eigen::MatrixXcd& b = ws.b;
+    b.resize(nR, G * m); // every row is written by blockTimesSigma
+    bem::HugeBuffer<bem::WaveValues>& farStore = ws.farStore;
     // A far pair of representatives (i, j) that takes the centroid rule both ways is evaluated
     // once, in the block of the lower row i, and its (j, i) entry kept for the block of row j.
     // The store holds one kBlockRows² tile per pair of row blocks I < J, row-major by the
@@ -679,10 +704,13 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     };
     if (share)
         farStore.resize(tileStart.back());
+    RowMatrixXcd& sBlk = ws.sBlk;
+    RowMatrixXcd& dBlk = ws.dBlk;
+    resizeHuge(sBlk, std::min(kBlockRows, nR), n);
+    resizeHuge(dBlk, std::min(kBlockRows, nR), n);
     for (int r0 = 0; r0 < nR; r0 += kBlockRows) {
         fb.checkCancelled();
         const int nb = std::min(kBlockRows, nR - r0);
-        RowMatrixXcd sBlk(nb, n), dBlk(nb, n);
         ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1)
         for (int rr = 0; rr < nb; ++rr)
@@ -739,7 +767,7 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                 }
             });
         errors.rethrow("wave influence assembly at ω = " + fmt(omega) + " rad/s");
-        blockTimesSigma(sBlk, nH, sigP, b, r0);
+        blockTimesSigma(sBlk, 0, nb, nH, sigP, b, r0);
         fb.progress(p0 + 0.8 * (p1 - p0) * double(r0 + nb) / double(nR));
     }
     for (const auto& a : lt)
@@ -754,13 +782,14 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     double rcond = 1.0;
     for (int c = 0; c < G; ++c) {
         t = now();
-        bem::DenseLu<cd> lu;
+        bem::DenseLu<cd>& lu = ws.lu;
         lu.factorise(std::move(lt[static_cast<std::size_t>(c)]), true);
         rcond = std::min(rcond, lu.reciprocalCondition());
         tm.factorisation += now() - t;
         t = now();
         x[static_cast<std::size_t>(c)] = -b.middleCols(c * m, m);
         lu.solve(x[static_cast<std::size_t>(c)]);
+        lt[static_cast<std::size_t>(c)] = lu.release(); // the buffer serves the next frequency
         tm.solves += now() - t;
     }
     t = now();
@@ -1020,7 +1049,7 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
         db.timings.limits = now() - t;
     }
 
-    std::vector<bem::WaveValues> farStore; // far pairs shared between blocks, reused per ω
+    FrequencyWorkspace workspace; // buffers reused from one frequency to the next
     Accumulated acc;
     acc.maxDiffraction = Eigen::VectorXd::Zero(pb.nModes());
     std::vector<std::string> failures;
@@ -1034,7 +1063,7 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
         const double p0 = pRankine + (1.0 - pRankine) * f / nF;
         const double p1 = pRankine + (1.0 - pRankine) * (f + 1) / nF;
         try {
-            solveFrequency(pb, rs, fp, options, w, r, db.timings, acc, feedback, p0, p1, farStore);
+            solveFrequency(pb, rs, fp, options, w, r, db.timings, acc, feedback, p0, p1, workspace);
         } catch (const NumericalError& e) {
             fillNaN(r, pb.nModes(), static_cast<int>(options.headings.size()),
                     static_cast<int>(options.fieldPoints.size()),

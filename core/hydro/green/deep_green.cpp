@@ -184,8 +184,11 @@ WavePanelIntegrals deepWavePanel(const Eigen::Vector3d& x, const Eigen::Vector3d
     const Vec3 xImg(x.x(), x.y(), -x.z());
     const double dist = (xImg - g.centroid).norm();
     Accumulator acc;
-    if (dist > opt.farFactor * g.radius && K * g.radius <= opt.farMaxKr) {
+    const bool far = dist > opt.farFactor * g.radius;
+    if (far && K * g.radius <= opt.farMaxKr) {
         acc.add(deepWaveGreen(x, g.centroid, K), g.normal, g.area);
+    } else if (far && K * g.radius <= opt.midMaxKr) {
+        gaussRule(x, p, n, g, K, opt.midOrder, acc);
     } else if (dist < opt.singularFactor * g.radius &&
                std::abs(g.normal.dot(xImg - g.centroid)) < opt.singularHeight * g.radius &&
                (xImg - g.normal.dot(xImg - g.centroid) * g.normal).z() <= 0.0) {

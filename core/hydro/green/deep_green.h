@@ -44,7 +44,16 @@ struct WavePanelOptions {
     /// Centroid rule when |x' − c| > farFactor·radius and K·radius <= farMaxKr (x' = image of x).
     double farFactor = 4.0;
     double farMaxKr = 0.25;
-    /// Gauss–Legendre order per direction on near panels (bilinear map; triangles collapsed).
+    /// Far panels (|x' − c| > farFactor·radius) that are too large for the centroid rule but
+    /// have K·radius <= midMaxKr take midOrder² Gauss points. Error of the rule on the
+    /// oscillating factor e^{−iKR} per direction, a = K·(half side) ≈ K·radius/√2: centroid
+    /// a²/6, 2-point Gauss 0.0037 a⁴ (sin a / a − cos(a/√3)): 5.2e-3 at the centroid limit
+    /// K·radius = 0.25, 9e-4 at K·radius = 1 for 2 × 2 points, i.e. the intermediate rule is
+    /// more accurate everywhere it is used than the centroid rule at its own limit.
+    double midMaxKr = 1.0;
+    int midOrder = 2;
+    /// Gauss–Legendre order per direction on near panels (bilinear map; triangles collapsed),
+    /// and on far panels with K·radius > midMaxKr.
     int nearOrder = 3;
     /// Singular rule when |x' − c| < singularFactor·radius and the image x' lies within
     /// singularHeight·radius of the panel plane: the panel is split into triangles from the

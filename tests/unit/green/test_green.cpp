@@ -464,6 +464,55 @@ private slots:
         }
     }
 
+    void wavePanelFarRules()
+    {
+        // A far panel (image distance > farFactor radii) integrated by the rule its K·radius
+        // selects: centroid (K·r <= 0.25), 2 × 2 Gauss (<= 1), 3 × 3 Gauss (above), against
+        // 12 × 12 Gauss points. Claim checked (deep_green.h): every rule used above the
+        // centroid limit is at least twice as accurate as the centroid rule at its limit
+        // K·r = 0.25 on the same geometry (measured: 7×). At the top of each range, where the
+        // oscillation dominates the error, also the a-priori error of the rule on the factors
+        // e^{K(z ± iR)} along the two panel directions, a = K·s/2 (s the side): 2-point Gauss
+        // 2·0.0037·a⁴ (sin a/a − cos(a/√3)), 3-point 2·a⁶/15750 (sin a/a −
+        // (4/9 + 5/9 cos(a√0.6))). Errors relative to |∫G| and |∫∂G/∂n|.
+        const double s = 1.0; // 1 m square, tilted 30° about the x axis, centre 1.5 m deep
+        const double c30 = std::cos(std::numbers::pi / 6), s30 = std::sin(std::numbers::pi / 6);
+        std::vector<Vec3> quad;
+        for (const auto& [u, w] : {std::pair{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}})
+            quad.emplace_back(u * s, w * s * c30, -1.5 + w * s * s30);
+        const PanelGeometry g = geometryOf(quad);
+        WavePanelOptions refOpt;
+        refOpt.farFactor = 1e9; // never "far": the Gauss branch with 12 points per direction
+        refOpt.nearOrder = 12;
+        const WavePanelOptions def;
+        const Vec3 x(4.5 * g.radius + 0.3, 2.0 * g.radius, -0.5);
+        QVERIFY((Vec3(x.x(), x.y(), -x.z()) - g.centroid).norm() > def.farFactor * g.radius);
+        auto errors = [&](double kr) {
+            const double K = kr / g.radius;
+            const auto got = deepWavePanel(x, quad.data(), 4, g, K);
+            const auto ref = deepWavePanel(x, quad.data(), 4, g, K, refOpt);
+            return std::pair{std::abs(got.G - ref.G) / std::abs(ref.G),
+                             std::abs(got.dGdn - ref.dGdn) / std::abs(ref.dGdn)};
+        };
+        const auto [cG, cN] = errors(def.farMaxKr);
+        QVERIFY(cG > 1e-4 && cN > 1e-4); // the centroid rule's error is resolved by the reference
+        for (const double kr : {0.26, 0.3, 0.5, 0.8, 1.0, 1.01, 1.2, 1.8}) {
+            const auto [eG, eN] = errors(kr);
+            const double a = 0.5 * (kr / g.radius) * s;
+            double bound = 0.5 * std::min(cG, cN);
+            if (kr == def.midMaxKr)
+                bound = std::min(bound, 2.0 * 0.0037 * std::pow(a, 4));
+            if (kr == 1.8)
+                bound = std::min(bound, 2.0 * std::pow(a, 6) / 15750.0);
+            QVERIFY2(eG < bound && eN < bound,
+                     qPrintable(QString("K·r = %1: error G %2, dG/dn %3, bound %4")
+                                    .arg(kr)
+                                    .arg(eG, 0, 'g', 3)
+                                    .arg(eN, 0, 'g', 3)
+                                    .arg(bound, 0, 'g', 3)));
+        }
+    }
+
     // --------------------------------------------------------------------------- Rankine
     void rankineHams()
     {
