@@ -52,7 +52,36 @@ std::vector<Vec3> square(double side, double z)
 {
     return {Vec3(0, 0, z), Vec3(side, 0, z), Vec3(side, side, z), Vec3(0, side, z)};
 }
+// (h, v) of the far region ρ >= 31 as a long hull meets it at high frequency: ρ log-uniform in
+// [31, 300], depth over distance a/ρ = cos α with α uniform in [60°, 90°].
+const std::vector<HV>& sampleFarHV()
+{
+    static const std::vector<HV> s = [] {
+        std::mt19937_64 rng(3);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::vector<HV> out(4096);
+        for (auto& p : out) {
+            const double rho = 31.0 * std::pow(10.0, u(rng));
+            const double al = M_PI / 3 + M_PI / 6 * u(rng);
+            p = {rho * std::sin(al), -rho * std::cos(al)};
+        }
+        return out;
+    }();
+    return s;
+}
 } // namespace
+
+static void BM_deepWaveTermFar(benchmark::State& st)
+{
+    const auto& s = sampleFarHV();
+    deepWaveTerm(1.0, -1.0);
+    std::size_t i = 0;
+    for (auto _ : st) {
+        const HV& p = s[i++ & 4095];
+        benchmark::DoNotOptimize(deepWaveTermBessel(p.h, p.v));
+    }
+}
+BENCHMARK(BM_deepWaveTermFar);
 
 static void BM_deepWaveTerm(benchmark::State& st)
 {

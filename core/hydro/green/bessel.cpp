@@ -278,6 +278,30 @@ double besselY1(double x)
     hankelAsymptotic(1, x, j, y);
     return y;
 }
+// Signed Hankel coefficients of besselJY01 (see there): kHankelP[ν][j] = (−1)^j c_2j,
+// kHankelQ[ν][j] = (−1)^j c_2j+1 for j < kHankelN (P) and j < kHankelN − 1 (Q).
+constexpr int kHankelN = 9;
+struct HankelCoefficients {
+    double p[2][kHankelN]{}, q[2][kHankelN]{};
+};
+constexpr HankelCoefficients kHankel = [] {
+    HankelCoefficients h;
+    for (int nu = 0; nu < 2; ++nu) {
+        double c = 1.0;
+        for (int k = 0; k < 2 * kHankelN - 1; ++k) {
+            const double sg = (k / 2) % 2 == 0 ? 1.0 : -1.0;
+            if (k % 2 == 0)
+                h.p[nu][k / 2] = sg * c;
+            else
+                h.q[nu][k / 2] = sg * c;
+            c *= (4.0 * nu * nu - (2.0 * k + 1.0) * (2.0 * k + 1.0)) / (8.0 * (k + 1.0));
+        }
+    }
+    return h;
+}();
+constexpr const double (&kHankelP)[2][kHankelN] = kHankel.p;
+constexpr const double (&kHankelQ)[2][kHankelN] = kHankel.q;
+
 void besselJY01(double x, double& j0, double& j1, double& y0, double& y1)
 {
     if (x < kTableEnd) {
@@ -295,26 +319,23 @@ void besselJY01(double x, double& j0, double& j1, double& y0, double& y1)
         }
         return;
     }
-    // Hankel expansions of order 0 and 1 in one pass; χ1 = χ0 − π/2.
-    double p0 = 0.0, q0 = 0.0, p1 = 0.0, q1 = 0.0, a0 = 1.0, a1 = 1.0;
-    const double i8x = 1.0 / (8.0 * x);
-    for (int k = 0; k < 24; ++k) {
-        const double sg = (k % 4 < 2) ? 1.0 : -1.0;
-        if (k % 2 == 0) {
-            p0 += sg * a0;
-            p1 += sg * a1;
-        } else {
-            q0 += sg * a0;
-            q1 += sg * a1;
-        }
-        const double odd = 2.0 * k + 1.0;
-        const double n0 = a0 * (0.0 - odd * odd) * i8x / (k + 1.0);
-        const double n1 = a1 * (4.0 - odd * odd) * i8x / (k + 1.0);
-        if ((std::abs(n0) < 1e-17 && std::abs(n1) < 1e-17) || std::abs(n0) > std::abs(a0))
-            break;
-        a0 = n0;
-        a1 = n1;
+    // Hankel expansions of order 0 and 1 (χ1 = χ0 − π/2): P_ν = Σ_j (−1)^j c_2j /x^2j,
+    // Q_ν = Σ_j (−1)^j c_2j+1 /x^2j+1, c_k = Π_{m<k} (4ν² − (2m+1)²) / (8(m+1)), by Horner in
+    // 1/x² with the coefficients computed at compile time. At x >= 30 the terms fall below
+    // 1e-17 by k = 17 (|c_17|/30^17 = 3.9e-18 and 4.1e-18 for ν = 0, 1), so k <= 16 is kept.
+    const double t = 1.0 / x, u = t * t;
+    double p0 = kHankelP[0][kHankelN - 1], p1 = kHankelP[1][kHankelN - 1];
+    double q0 = kHankelQ[0][kHankelN - 2], q1 = kHankelQ[1][kHankelN - 2];
+    for (int j = kHankelN - 2; j >= 0; --j) {
+        p0 = p0 * u + kHankelP[0][j];
+        p1 = p1 * u + kHankelP[1][j];
     }
+    for (int j = kHankelN - 3; j >= 0; --j) {
+        q0 = q0 * u + kHankelQ[0][j];
+        q1 = q1 * u + kHankelQ[1][j];
+    }
+    q0 *= t;
+    q1 *= t;
     const double chi = x - 0.25 * kPiD;
     const double c = std::cos(chi), sn = std::sin(chi);
     const double amp = std::sqrt(2.0 / (kPiD * x));

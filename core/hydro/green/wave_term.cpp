@@ -368,7 +368,9 @@ void farField(double h, double a, double rho, WaveTermBessel& w)
     double fact = ir;            // k! / ρ^{k+1}
     const double c1 = h * ir * ir, c2 = a * h * ir * ir * ir;
     // The series is asymptotic: its terms shrink while k + 1 < ρ; at ρ >= 31 the smallest is
-    // below 1e-12 of the first, and 1e-16 is reached after ~15 terms at ρ = 60.
+    // below 1e-12 of the first. It is cut where the term's factor k!/ρ^k falls below 1e-10
+    // (15 terms at ρ = 31, 9 at ρ = 60), a thousand times below the 1e-7 accuracy of the
+    // tabulated region (it ran to 1e-16 before, for no measurable gain and twice the time).
     const int kMax = std::min(40, static_cast<int>(rho));
     for (int k = 0; k < kMax; ++k) {
         s -= fact * pk;
@@ -380,7 +382,7 @@ void farField(double h, double a, double rho, WaveTermBessel& w)
         dkm1 = dk;
         dk = dk1;
         fact *= (k + 1.0) * ir;
-        if (fact < 1e-16 * ir)
+        if (fact < 1e-10 * ir)
             break;
     }
     w.F = s;
