@@ -323,8 +323,9 @@ int runHydro(cli::Args& args)
         throw cli::UsageError("--out is required");
     HydroOptions options;
     options.omegas = cli::parseNumberList(*omegaText, "--omega");
-    const std::vector<double> headingsDeg =
-        cli::parseNumberList(args.option("--headings").value_or("0:180:5"), "--headings");
+    // (option() consumes the option: read it once, for the run and for run.json's settings)
+    const std::string headingsText = args.option("--headings").value_or("0:180:5");
+    const std::vector<double> headingsDeg = cli::parseNumberList(headingsText, "--headings");
     options.useLids = !args.flag("--no-lid");
     options.useSymmetry = !args.flag("--no-symmetry");
     options.computeLimits = !args.flag("--no-limits");
@@ -378,7 +379,7 @@ int runHydro(cli::Args& args)
         bodies.push_back(std::move(body));
     }
     info.settings = {{"omega", *omegaText},
-                     {"headings_deg", args.option("--headings").value_or("0:180:5")},
+                     {"headings_deg", headingsText},
                      {"lids", options.useLids ? "true" : "false"},
                      {"symmetry", options.useSymmetry ? "allowed" : "off"},
                      {"limits", options.computeLimits ? "true" : "false"}};

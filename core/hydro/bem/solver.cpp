@@ -329,7 +329,8 @@ struct FrequencyWorkspace {
     bem::DenseLu<cd> lu;
     RowMatrixXcd sBlk, dBlk;
     Eigen::MatrixXcd b;
-    bem::HugeBuffer<bem::WaveValues> farStore;
+    bem::HugeBuffer<bem::WaveValues> farStore; ///< pool of far-pair tiles
+    std::vector<int> tileSlot;
 };
 
 template <typename M> void resizeHuge(M& m, Eigen::Index rows, Eigen::Index cols)
@@ -682,28 +683,35 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     // once, in the block of the lower row i, and its (j, i) entry kept for the block of row j.
     // The store holds one kBlockRows² tile per pair of row blocks I < J, row-major by the
     // writing row i (contiguous writes, no two threads sharing a cache line; the reading row j
-    // stays within one tile per block I). With
-    // symmetry this covers the identity element's columns (the representatives) only: the
-    // mirrored columns g(j) pair with g(i), whose centroid is the mirror image of x_i only to
-    // the symmetry tolerance, so they are evaluated directly to keep the results identical.
+    // stays within one tile per block I). Tiles live from the start of block I to the end of
+    // block J, in slots of a pool reused in between: at most B(n_B − B) + n_B − 1 − B tiles at
+    // block B, a quarter of all pairs' storage instead of half (the store was as large as the
+    // system matrix). With symmetry this covers the identity element's columns (the
+    // representatives) only: the mirrored columns g(j) pair with g(i), whose centroid is the
+    // mirror image of x_i only to the symmetry tolerance, so they are evaluated directly to
+    // keep the results identical.
     const bool share = !bem::referenceAssembly();
     const int nBlocks = (nR + kBlockRows - 1) / kBlockRows;
     const std::size_t tile = static_cast<std::size_t>(kBlockRows) * kBlockRows;
-    std::vector<std::size_t> tileStart(static_cast<std::size_t>(nBlocks) + 1, 0);
-    for (int bi = 0; bi < nBlocks; ++bi)
-        tileStart[static_cast<std::size_t>(bi) + 1] =
-            tileStart[static_cast<std::size_t>(bi)] +
-            static_cast<std::size_t>(nBlocks - bi - 1) * tile;
+    std::size_t poolSlots = 0;
+    for (int B = 0; B < nBlocks; ++B)
+        poolSlots = std::max(poolSlots, static_cast<std::size_t>(B) * (nBlocks - B) +
+                                            static_cast<std::size_t>(nBlocks - 1 - B));
+    std::vector<int>& slotOf = ws.tileSlot; // tile (I, J) -> pool slot, I·n_B + J
+    slotOf.assign(static_cast<std::size_t>(nBlocks) * nBlocks, -1);
+    std::vector<int> freeSlots(poolSlots);
+    for (std::size_t k = 0; k < poolSlots; ++k)
+        freeSlots[k] = static_cast<int>(poolSlots - 1 - k); // popped from the back: 0, 1, ...
     // Index of the pair (row r, column q) of rows r < q in different blocks.
     auto farIndex = [&](int r, int q) {
         const int bi = r / kBlockRows, bj = q / kBlockRows;
-        return tileStart[static_cast<std::size_t>(bi)] +
-               static_cast<std::size_t>(bj - bi - 1) * tile +
+        const int slot = slotOf[static_cast<std::size_t>(bi) * nBlocks + bj];
+        return static_cast<std::size_t>(slot) * tile +
                static_cast<std::size_t>(r - bi * kBlockRows) * kBlockRows +
                static_cast<std::size_t>(q - bj * kBlockRows);
     };
     if (share)
-        farStore.resize(tileStart.back());
+        farStore.resize(poolSlots * tile);
     RowMatrixXcd& sBlk = ws.sBlk;
     RowMatrixXcd& dBlk = ws.dBlk;
     resizeHuge(sBlk, std::min(kBlockRows, nR), n);
@@ -711,6 +719,13 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     for (int r0 = 0; r0 < nR; r0 += kBlockRows) {
         fb.checkCancelled();
         const int nb = std::min(kBlockRows, nR - r0);
+        const int blk = r0 / kBlockRows;
+        if (share)
+            for (int bj = blk + 1; bj < nBlocks; ++bj) { // the tiles this block writes
+                DAVIT_ASSERT(!freeSlots.empty());
+                slotOf[static_cast<std::size_t>(blk) * nBlocks + bj] = freeSlots.back();
+                freeSlots.pop_back();
+            }
         ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1)
         for (int rr = 0; rr < nb; ++rr)
@@ -767,6 +782,12 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                 }
             });
         errors.rethrow("wave influence assembly at ω = " + fmt(omega) + " rad/s");
+        if (share)
+            for (int bi = 0; bi < blk; ++bi) { // the tiles this block has read
+                int& slot = slotOf[static_cast<std::size_t>(bi) * nBlocks + blk];
+                freeSlots.push_back(slot);
+                slot = -1;
+            }
         blockTimesSigma(sBlk, 0, nb, nH, sigP, b, r0);
         fb.progress(p0 + 0.8 * (p1 - p0) * double(r0 + nb) / double(nR));
     }

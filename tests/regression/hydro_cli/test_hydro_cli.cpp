@@ -151,6 +151,10 @@ private slots:
         QVERIFY(j["timings_s"].toObject().contains("solve"));
         QVERIFY(j["checks"].toObject()["haskind_max_rel_error"].toDouble() < 0.05);
         QCOMPARE(j["rho_kg_m3"].toDouble(), 1025.0);
+        // The settings record the options as given (the headings were once recorded as the
+        // default 0:180:5 because the option had already been consumed).
+        QCOMPARE(j["settings"].toObject()["headings_deg"].toString(), QString("0,90"));
+        QCOMPARE(j["settings"].toObject()["omega"].toString(), QString("0.5,1.2,2.0"));
         for (const auto& e : fs::directory_iterator(dir))
             QVERIFY(e.path().string().find(".tmp-") == std::string::npos);
         fs::remove_all(dir);
