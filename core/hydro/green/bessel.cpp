@@ -76,27 +76,50 @@ double struveKQuadrature(int n, double x)
                                   0.0, uMax, 1e-14);
 }
 
-// Asymptotic expansions for x >= 30.
-// J_ν, Y_ν = sqrt(2/(πx)) (P cos χ ∓ Q sin χ ...), DLMF 10.17.3 with a_k(ν).
+// Asymptotic (Hankel) expansions for x >= 30, DLMF 10.17.3: J_ν, Y_ν = sqrt(2/(πx)) (P cos χ ∓
+// Q sin χ), χ = x − (ν/2 + 1/4)π, with P_ν = Σ_j (−1)^j c_2j /x^2j, Q_ν = Σ_j (−1)^j c_2j+1
+// /x^2j+1, c_k = a_k(ν) = Π_{m<k} (4ν² − (2m+1)²) / (8(m+1)). The coefficients are computed at
+// compile time and the sums taken by Horner in 1/x²: at x >= 30 the terms fall below 1e-17 by
+// k = 17 (|c_17|/30^17 = 3.9e-18 and 4.1e-18 for ν = 0, 1), so k <= 16 is kept.
+constexpr int kHankelN = 9; // P: c_0, c_2, ..., c_16; Q: c_1, c_3, ..., c_15
+struct HankelCoefficients {
+    double p[2][kHankelN]{}, q[2][kHankelN]{};
+};
+constexpr HankelCoefficients kHankel = [] {
+    HankelCoefficients h;
+    for (int nu = 0; nu < 2; ++nu) {
+        double c = 1.0;
+        for (int k = 0; k < 2 * kHankelN - 1; ++k) {
+            const double sg = (k / 2) % 2 == 0 ? 1.0 : -1.0;
+            if (k % 2 == 0)
+                h.p[nu][k / 2] = sg * c;
+            else
+                h.q[nu][k / 2] = sg * c;
+            c *= (4.0 * nu * nu - (2.0 * k + 1.0) * (2.0 * k + 1.0)) / (8.0 * (k + 1.0));
+        }
+    }
+    return h;
+}();
+
+/// P_ν and Q_ν above, ν = 0 or 1, x >= 30.
+inline void hankelPQ(int nu, double x, double& p, double& q)
+{
+    const double t = 1.0 / x, u = t * t;
+    const double* cp = kHankel.p[nu];
+    const double* cq = kHankel.q[nu];
+    p = cp[kHankelN - 1];
+    for (int j = kHankelN - 2; j >= 0; --j)
+        p = p * u + cp[j];
+    q = cq[kHankelN - 2];
+    for (int j = kHankelN - 3; j >= 0; --j)
+        q = q * u + cq[j];
+    q *= t;
+}
+
 void hankelAsymptotic(int nu, double x, double& j, double& y)
 {
-    const double mu = 4.0 * nu * nu;
-    double p = 0.0, q = 0.0;
-    double ak = 1.0; // a_k(ν) / x^k
-    for (int k = 0; k < 24; ++k) {
-        const double term = ak;
-        switch (k % 4) {
-        case 0: p += term; break;
-        case 1: q += term; break;
-        case 2: p -= term; break;
-        case 3: q -= term; break;
-        }
-        const double odd = 2.0 * k + 1.0;
-        const double next = ak * (mu - odd * odd) / ((k + 1.0) * 8.0 * x);
-        if (std::abs(next) < 1e-17 || std::abs(next) > std::abs(ak))
-            break;
-        ak = next;
-    }
+    double p, q;
+    hankelPQ(nu, x, p, q);
     const double chi = x - (0.5 * nu + 0.25) * kPiD;
     const double c = std::cos(chi), s = std::sin(chi);
     const double amp = std::sqrt(2.0 / (kPiD * x));
@@ -278,30 +301,6 @@ double besselY1(double x)
     hankelAsymptotic(1, x, j, y);
     return y;
 }
-// Signed Hankel coefficients of besselJY01 (see there): kHankelP[ν][j] = (−1)^j c_2j,
-// kHankelQ[ν][j] = (−1)^j c_2j+1 for j < kHankelN (P) and j < kHankelN − 1 (Q).
-constexpr int kHankelN = 9;
-struct HankelCoefficients {
-    double p[2][kHankelN]{}, q[2][kHankelN]{};
-};
-constexpr HankelCoefficients kHankel = [] {
-    HankelCoefficients h;
-    for (int nu = 0; nu < 2; ++nu) {
-        double c = 1.0;
-        for (int k = 0; k < 2 * kHankelN - 1; ++k) {
-            const double sg = (k / 2) % 2 == 0 ? 1.0 : -1.0;
-            if (k % 2 == 0)
-                h.p[nu][k / 2] = sg * c;
-            else
-                h.q[nu][k / 2] = sg * c;
-            c *= (4.0 * nu * nu - (2.0 * k + 1.0) * (2.0 * k + 1.0)) / (8.0 * (k + 1.0));
-        }
-    }
-    return h;
-}();
-constexpr const double (&kHankelP)[2][kHankelN] = kHankel.p;
-constexpr const double (&kHankelQ)[2][kHankelN] = kHankel.q;
-
 void besselJY01(double x, double& j0, double& j1, double& y0, double& y1)
 {
     if (x < kTableEnd) {
@@ -319,23 +318,10 @@ void besselJY01(double x, double& j0, double& j1, double& y0, double& y1)
         }
         return;
     }
-    // Hankel expansions of order 0 and 1 (χ1 = χ0 − π/2): P_ν = Σ_j (−1)^j c_2j /x^2j,
-    // Q_ν = Σ_j (−1)^j c_2j+1 /x^2j+1, c_k = Π_{m<k} (4ν² − (2m+1)²) / (8(m+1)), by Horner in
-    // 1/x² with the coefficients computed at compile time. At x >= 30 the terms fall below
-    // 1e-17 by k = 17 (|c_17|/30^17 = 3.9e-18 and 4.1e-18 for ν = 0, 1), so k <= 16 is kept.
-    const double t = 1.0 / x, u = t * t;
-    double p0 = kHankelP[0][kHankelN - 1], p1 = kHankelP[1][kHankelN - 1];
-    double q0 = kHankelQ[0][kHankelN - 2], q1 = kHankelQ[1][kHankelN - 2];
-    for (int j = kHankelN - 2; j >= 0; --j) {
-        p0 = p0 * u + kHankelP[0][j];
-        p1 = p1 * u + kHankelP[1][j];
-    }
-    for (int j = kHankelN - 3; j >= 0; --j) {
-        q0 = q0 * u + kHankelQ[0][j];
-        q1 = q1 * u + kHankelQ[1][j];
-    }
-    q0 *= t;
-    q1 *= t;
+    // Hankel expansions of order 0 and 1 with one sine and cosine (χ1 = χ0 − π/2).
+    double p0, q0, p1, q1;
+    hankelPQ(0, x, p0, q0);
+    hankelPQ(1, x, p1, q1);
     const double chi = x - 0.25 * kPiD;
     const double c = std::cos(chi), sn = std::sin(chi);
     const double amp = std::sqrt(2.0 / (kPiD * x));
