@@ -173,15 +173,17 @@ CellCurves cellCurves(const StudyResults& results, int parameter, int speed, int
         c.raoInteraction.push_back(
             std::abs(tf.at(Configuration::Interaction, p, speed, heading, k)));
     }
+    // The sea of the run, with its directional spreading: the spectrum integrates to the cell's
+    // RMS² exactly as the polar grid's statistic (pipeline: the same makeSeaCondition call).
+    // (It cannot fail for the study the results came from; should it, no spectrum is drawn.)
     const Study& s = results.setup.study;
     SeaCondition sea;
-    sea.name = s.sea.name;
-    sea.spectrum = s.sea.spectrum == "bretschneider"
-                       ? WaveSpectrum::bretschneider(s.sea.hs, s.sea.tp)
-                       : WaveSpectrum::jonswap(s.sea.hs, s.sea.tp, s.sea.gamma);
-    // Long-crested read-out (the spectrum at the cell's own heading); spread seas need the
-    // spreading grid of the run, which the polar grid already integrates.
-    sea.spreading = DirectionalSpreading::longCrested();
+    try {
+        sea = makeSeaCondition(s.sea.name, s.sea.spectrum, s.sea.hs, s.sea.tp, s.sea.gamma,
+                               s.sea.spreadingS, s.headings);
+    } catch (const std::exception&) {
+        return c;
+    }
     c.spectrumAlone = larResponseSpectrum(tf, sea, Configuration::Alone, p, speed, heading);
     c.spectrumInteraction =
         larResponseSpectrum(tf, sea, Configuration::Interaction, p, speed, heading);

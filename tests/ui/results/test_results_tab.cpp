@@ -145,6 +145,7 @@ private slots:
     void unsavedVesselEditIsRun();
     void cacheViewListsPrunesClears();
     void frequencyEditorEdits();
+    void spreadSeaCellSpectrum();
     void cleanupTestCase();
 
 private:
@@ -668,6 +669,54 @@ void TestResultsTab::frequencyEditorEdits()
     QCOMPARE(undo->count(), steps2);
     QCOMPARE(m_w->document()->study().omegas, omegas0);
     QVERIFY(m_w->waitIdle(30000));
+}
+
+void TestResultsTab::spreadSeaCellSpectrum()
+{
+    // A short-crested sea (cos² spreading, s = 1, on the 45° heading grid): the response
+    // spectrum drawn for a cell integrates to m0 = RMS² of that cell's statistic (identity of
+    // seaway/statistics.h: both are Σ_j w_j |H(μ + θ_j)|² S over the same ω grid and rule).
+    QVERIFY(m_w->results());
+    m_w->document()->edit(QStringLiteral("Spreading"), QStringLiteral("sea.spreading"),
+                          [](Study& s) { s.sea.spreadingS = 1.0; });
+    QTRY_VERIFY_WITH_TIMEOUT(m_w->results() && m_w->results()->setup.study.sea.spreadingS == 1.0,
+                             120000);
+    QVERIFY(m_w->waitIdle(60000));
+    const StudyResults& r = *m_w->results();
+    combo("parameterCombo")->setCurrentIndex(0); // crane-tip vertical acceleration
+    combo("statisticCombo")->setCurrentIndex(0);
+    PolarView* view = m_w->polarWidget()->view(1);
+    const PolarCell cell{2, 3}; // 10 kn, μ = 135°
+    sendMouse(view, QEvent::MouseButtonPress, view->cellCentre(cell));
+    QCOMPARE(m_w->spectrumChart()->curveCount(), 2);
+    const Configuration configs[2] = {Configuration::Alone, Configuration::Interaction};
+    double longCrestedM0 = 0.0;
+    for (int k = 0; k < 2; ++k) {
+        const double rms = r.statistics.rmsOf(
+            configs[k], LarParameter::CraneTipVerticalAcceleration)(cell.speed, cell.heading);
+        const double m0 = trapezoid(seriesPoints(m_w->spectrumChart(), k));
+        QVERIFY2(std::abs(m0 - rms * rms) <= 1e-9 * rms * rms,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(m0).arg(rms * rms)));
+        if (k == 1) {
+            SeaCondition lc = makeSeaCondition("", r.setup.study.sea.spectrum, r.setup.study.sea.hs,
+                                               r.setup.study.sea.tp, r.setup.study.sea.gamma, 0.0,
+                                               r.setup.study.headings);
+            std::vector<double> s = larResponseSpectrum(r.transfer, lc, configs[k],
+                                                        LarParameter::CraneTipVerticalAcceleration,
+                                                        cell.speed, cell.heading);
+            for (std::size_t i = 1; i < s.size(); ++i)
+                longCrestedM0 +=
+                    0.5 * (s[i] + s[i - 1]) * (r.transfer.omegas[i] - r.transfer.omegas[i - 1]);
+            // The spread sea is really used: its m0 differs from the long-crested one.
+            QVERIFY2(std::abs(m0 - longCrestedM0) > 1e-3 * m0,
+                     qPrintable(QStringLiteral("%1 vs %2").arg(m0).arg(longCrestedM0)));
+        }
+    }
+    m_w->document()->edit(QStringLiteral("Spreading"), QStringLiteral("sea.spreading"),
+                          [](Study& s) { s.sea.spreadingS = 0.0; });
+    QTRY_VERIFY_WITH_TIMEOUT(m_w->results() && m_w->results()->setup.study.sea.spreadingS == 0.0,
+                             120000);
+    QVERIFY(m_w->waitIdle(60000));
 }
 
 void TestResultsTab::cleanupTestCase()
