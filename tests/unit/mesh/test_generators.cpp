@@ -1,5 +1,6 @@
 // Generated hulls: closed, y-symmetric (exact mirror layout), panel counts, reference
-// particulars (S175, Wigley closed form) and the demo vessels' displacement.
+// particulars (S175, Wigley closed form) and the demo vessels' displacement. qInfo lines print
+// the measured deviations (quoted in docs/validation.md).
 #include "base/error.h"
 #include "mesh/generators.h"
 #include "mesh/hydrostatics.h"
@@ -74,13 +75,21 @@ private slots:
         // for 1 % and 2 %. ρ = 1025 kg/m³.
         const Hydrostatics h = computeHydrostatics(makeS175(9.5, 1500, kS175));
         const double disp = 1025.0 * h.volume / 1000.0;
-        QVERIFY2(std::abs(disp - 24589.0) / 24589.0 < 0.01, qPrintable(QString::number(disp)));
         const double kb = 9.5 + h.centreOfBuoyancy.z();
+        qInfo("S175, 1500 panels: displacement %.1f t (published 24589, %+.3f %%), KB %.4f m "
+              "(5.207, %+.3f %%), x_B %.4f m (-2.547, %+.4f m)",
+              disp, 100 * (disp - 24589.0) / 24589.0, kb, 100 * (kb - 5.207) / 5.207,
+              h.centreOfBuoyancy.x(), h.centreOfBuoyancy.x() + 2.547);
+        QVERIFY2(std::abs(disp - 24589.0) / 24589.0 < 0.01, qPrintable(QString::number(disp)));
         QVERIFY2(std::abs(kb - 5.207) / 5.207 < 0.02, qPrintable(QString::number(kb)));
         QVERIFY(std::abs(h.centreOfBuoyancy.y()) < 1e-9);
         // Bow to +x (conventions.md): the published LCB is 2.547 m AFT of midship (VERES
-        // input.hyd, MSS toolbox: LCB 84.953 m from the AP, Lpp 175 m); 0.5 m = 0.3 % of Lpp
-        // allows for the faceting of the offsets.
+        // input.hyd, MSS toolbox: LCB 84.953 m from the AP, Lpp 175 m). Not tightened: how the
+        // reference integrated these offsets is not published, so the bound is the
+        // discretisation's. Faceting changes the volume by δV (-0.49 % here, printed), lost or
+        // gained anywhere along the hull, which moves x_B by at most |δV|/V (Lpp/2 + |x_B|)
+        // = 0.005 x 90 m = 0.44 m. 0.5 m (0.3 % of Lpp) is that bound; it still excludes a
+        // reversed hull (x_B = +2.547 m).
         QVERIFY2(std::abs(h.centreOfBuoyancy.x() - (-2.547)) < 0.5,
                  qPrintable(QString::number(h.centreOfBuoyancy.x())));
     }
@@ -88,16 +97,27 @@ private slots:
     void wigleyClosedForm()
     {
         // Wigley I volume: V = B L T/2 · [2/3 · (2 - 0.8·2/3 - 0.2·2/5) + (1/3 - 1/11)·256/315]
-        // (integrals of the formula with c1 = 0.2, c2 = 0, c3 = 1). The faceted hull
-        // approaches it from below; 1 % at the default mesh and 4x closer with 4x the panels.
+        // (integrals of the formula with c1 = 0.2, c2 = 0, c3 = 1).
+        // From below: every station's half-breadth y(ζ) is concave in ζ (y'' = B/2·[-2a(1 +
+        // c1ξ²) + a⁴(2 - 90ζ⁸)] < 0 with a = 1 - ξ² <= 1), so the chords of the faceted sections
+        // lie inside the hull and lose volume: signed errors negative.
+        // Refinement: the faceting error is O(h²) = O(1/N), a factor 1/4 for 4x the panels, but
+        // makeWigley samples each station at 41 fixed points (generators.cpp) and the mesh then
+        // follows that polyline: an N-independent floor, for the trapezoid rule at midship
+        // (y = B/2 (1 - ζ¹⁰)) -(1/40)²/12 · 10 / (10/11) = -5.7e-4 relative, about 0.07 of the
+        // default mesh's error. Expected ratio about 0.25 + 0.07; asserted < 0.4.
         const WigleyParameters w;
         const double f = 2.0 / 3.0 * (2 - 0.8 * 2.0 / 3.0 - 0.2 * 2.0 / 5.0) +
                          (1.0 / 3.0 - 1.0 / 11.0) * 256.0 / 315.0;
         const double exact = w.beam * w.length * w.draft / 2 * f;
-        const double e1 = std::abs(computeHydrostatics(makeWigley(w, 1000)).volume - exact) / exact;
-        const double e4 = std::abs(computeHydrostatics(makeWigley(w, 4000)).volume - exact) / exact;
-        QVERIFY2(e1 < 0.01, qPrintable(QString::number(e1)));
-        QVERIFY2(e4 < 0.4 * e1, qPrintable(QString::number(e4)));
+        const PanelMesh m1 = makeWigley(w, 1000), m4 = makeWigley(w, 4000);
+        const double e1 = (computeHydrostatics(m1).volume - exact) / exact;
+        const double e4 = (computeHydrostatics(m4).volume - exact) / exact;
+        qInfo("Wigley I: V error %.4e at %d wet panels, %.4e at %d (ratio %.3f)", e1,
+              m1.count(PanelKind::WetHull), e4, m4.count(PanelKind::WetHull), e4 / e1);
+        QVERIFY2(e1 < 0 && e4 < 0, qPrintable(QString::number(e1) + " " + QString::number(e4)));
+        QVERIFY2(std::abs(e1) < 0.01, qPrintable(QString::number(e1)));
+        QVERIFY2(std::abs(e4) < 0.4 * std::abs(e1), qPrintable(QString::number(e4)));
     }
 
     void demoVessels()

@@ -72,8 +72,11 @@ private slots:
 
     void loadTransform()
     {
-        // Scale 2 multiplies the volume by 8; a rotation about z keeps it; a translation in z
-        // by -0.1 m adds a 2 x 1 x 0.1 m slab to ∫z n_z over the open box (2 m² x 0.1 m x 4).
+        // Scale 2 multiplies the volume by 8; a rotation about z keeps it. A translation in z by
+        // -0.1 m moves the bottom (2 m², n_z = -1) of the open box to z = -0.6, so ∮z n_z dS
+        // = 0.6 x 2 = 1.2 m³: the 1 m³ box plus the 2 x 1 x 0.1 m slab between the open top
+        // (now z = -0.1) and z = 0, which the closure at z = 0 counts as wet. ∮x n_x and ∮y n_y
+        // see only the sides, unchanged: 1 m³ each.
         MeshLoadOptions o;
         o.scale = 2.0;
         o.rotation = rotationXYZ(0, 0, 0.3);
@@ -81,8 +84,9 @@ private slots:
         QVERIFY(std::abs(computeHydrostatics(m).volumeZ - 8.0) < 1e-12);
         MeshLoadOptions t;
         t.translation = Eigen::Vector3d(0, 0, -0.1);
-        const PanelMesh d = readGdf(kData / "box_quarter.gdf", t);
-        QVERIFY(std::abs(computeHydrostatics(d).volumeZ - 1.2) < 1e-12);
+        const Hydrostatics d = computeHydrostatics(readGdf(kData / "box_quarter.gdf", t));
+        QVERIFY(std::abs(d.volumeZ - (1.0 + 2 * 1 * 0.1)) < 1e-12);
+        QVERIFY(std::abs(d.volumeX - 1.0) < 1e-12 && std::abs(d.volumeY - 1.0) < 1e-12);
     }
 
     void roundTrips()
@@ -98,10 +102,16 @@ private slots:
         writeGdf(readStl(tempPath("a.stl")), tempPath("b.gdf"));
         const PanelMesh back = readGdf(tempPath("b.gdf"));
         QVERIFY(std::abs(computeHydrostatics(back).volumeZ - v0) < 1e-9 * std::abs(v0));
+        const double eStl = computeHydrostatics(back).volumeZ / v0 - 1;
         writeNemoh(m, tempPath("a.dat"));
         const PanelMesh n = readNemoh(tempPath("a.dat"));
         QCOMPARE(n.nPanels(), m.nPanels());
         QVERIFY(std::abs(computeHydrostatics(n).volumeZ - v0) < 1e-9 * std::abs(v0));
+        writeGdf(n, tempPath("c.gdf"));
+        const PanelMesh nBack = readGdf(tempPath("c.gdf"));
+        QCOMPARE(nBack.nPanels(), m.nPanels());
+        const double eNemoh = computeHydrostatics(nBack).volumeZ / v0 - 1;
+        QVERIFY(std::abs(eNemoh) < 1e-9);
         // Binary STL stores floats: relative error of order 1e-7 (float epsilon 6e-8 per
         // coordinate, a few coordinates per term).
         writeStl(m, tempPath("a_bin.stl"), true);
@@ -109,7 +119,11 @@ private slots:
         const PanelMesh b = readStl(tempPath("a_bin.stl"), {}, &info);
         QVERIFY(info.format == MeshFormat::StlBinary);
         QCOMPARE(b.nPanels(), 2 * m.nPanels());
-        QVERIFY(std::abs(computeHydrostatics(b).volumeZ - v0) < 1e-6 * std::abs(v0));
+        const double eBin = computeHydrostatics(b).volumeZ / v0 - 1;
+        qInfo("round trips, relative volume change: GDF-STL-GDF %.1e, GDF-NEMOH-GDF %.1e, "
+              "binary STL %.1e",
+              eStl, eNemoh, eBin);
+        QVERIFY(std::abs(eBin) < 1e-6);
         // Merged vertices: the triangulated box has the same vertices as the quad box.
         QCOMPARE(b.nVertices(), m.nVertices());
         QVERIFY(!fs::exists(tempPath("a.stl").string() + ".tmp~"));
