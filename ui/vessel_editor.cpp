@@ -24,6 +24,8 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSet>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -84,11 +86,51 @@ VesselEditor::VesselEditor(StudyDocument* doc, QWidget* parent) : QWidget(parent
     auto* grid = new QGridLayout;
     top->addLayout(grid, 1);
 
+    // The scalar properties: two columns of group boxes in a scroll area (left), the tables
+    // (right).
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("vesselForms"));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    auto* formsWidget = new QWidget(scroll);
+    auto* forms = new QHBoxLayout(formsWidget);
+    forms->setContentsMargins(0, 0, 0, 0);
+    auto* col0 = new QVBoxLayout;
+    auto* col1 = new QVBoxLayout;
+    forms->addLayout(col0);
+    forms->addLayout(col1);
+    scroll->setWidget(formsWidget);
+    grid->addWidget(scroll, 0, 0, 2, 1);
+
+    // Loading condition.
+    auto* loadBox = new QGroupBox(tr("Loading condition"), formsWidget);
+    auto* lf = new QFormLayout(loadBox);
+    addNumberField(
+        lf, tr("Draft (keel to waterline)"), QStringLiteral("vesselDraft"), QStringLiteral("draft"),
+        [](const Vessel& v) { return v.draft; }, [](Vessel& v, double x) { v.draft = x; },
+        QStringLiteral("m"))
+        ->setToolTip(tr("draft: the waterline lies this far above the hull file's lowest point"));
+    addNumberField(
+        lf, tr("Trim (bow down +)"), QStringLiteral("vesselTrimDeg"), QStringLiteral("trim_deg"),
+        [](const Vessel& v) { return radToDeg(v.trim); },
+        [](Vessel& v, double x) { v.trim = degToRad(x); }, QStringLiteral("°"))
+        ->setToolTip(tr("trim_deg, degrees: positive = bow down (positive pitch); within ±10°"));
+    addNumberField(
+        lf, tr("Heel (starboard down +)"), QStringLiteral("vesselHeelDeg"),
+        QStringLiteral("heel_deg"), [](const Vessel& v) { return radToDeg(v.heel); },
+        [](Vessel& v, double x) { v.heel = degToRad(x); }, QStringLiteral("°"))
+        ->setToolTip(tr("heel_deg, degrees: positive = starboard down (positive roll); "
+                        "within ±20°"));
+    col0->addWidget(loadBox);
+
     // Mass properties.
-    auto* massBox = new QGroupBox(tr("Mass properties (body axes: x forward, y port, z up from "
-                                     "the waterline)"),
-                                  this);
+    auto* massBox = new QGroupBox(tr("Mass properties"), formsWidget);
     auto* mf = new QFormLayout(massBox);
+    auto* axes =
+        new QLabel(tr("Body axes: x forward, y to port, z up from the waterline."), massBox);
+    axes->setWordWrap(true);
+    mf->addRow(axes);
     addNumberField(
         mf, tr("Mass"), QStringLiteral("vesselMass"), QStringLiteral("mass"),
         [](const Vessel& v) { return v.mass; }, [](Vessel& v, double x) { v.mass = x; },
@@ -100,6 +142,17 @@ VesselEditor::VesselEditor(StudyDocument* doc, QWidget* parent) : QWidget(parent
             mf, gLabels[i], QLatin1String(gNames[i]), QStringLiteral("cog%1").arg(i),
             [i](const Vessel& v) { return v.centreOfGravity[i]; },
             [i](Vessel& v, double x) { v.centreOfGravity[i] = x; }, QStringLiteral("m"));
+    m_inertiaKind = new QComboBox(massBox);
+    m_inertiaKind->setObjectName(QStringLiteral("vesselInertiaKind"));
+    m_inertiaKind->addItems({tr("radii of gyration about G"), tr("inertia tensor about G")});
+    m_inertiaKind->setToolTip(
+        tr("radii -> tensor: diagonal m·r², products of inertia zero; tensor -> radii: "
+           "r = √(I/m) of the diagonal, products of inertia dropped"));
+    mf->addRow(tr("Mass distribution"), m_inertiaKind);
+    connect(m_inertiaKind, &QComboBox::currentIndexChanged, this, [this](int i) {
+        if (!m_refreshing)
+            setInertiaKind(i == 1);
+    });
     const char* rNames[3] = {"vesselR44", "vesselR55", "vesselR66"};
     const QString rLabels[3] = {tr("Roll gyradius r44"), tr("Pitch gyradius r55"),
                                 tr("Yaw gyradius r66")};
@@ -115,17 +168,128 @@ VesselEditor::VesselEditor(StudyDocument* doc, QWidget* parent) : QWidget(parent
                 if (v.radiiOfGyration)
                     (*v.radiiOfGyration)[i] = x;
             },
-            QStringLiteral("m"));
-    m_inertiaNote = new QLabel(tr("This vessel gives an inertia tensor: the radii shown are "
-                                  "√(I/m) of its diagonal and are edited in the file."),
+            QStringLiteral("m"), [](const Vessel& v) { return v.radiiOfGyration.has_value(); },
+            tr("this vessel gives an inertia tensor: edit the tensor, or choose \"radii of "
+               "gyration about G\" as its mass distribution"));
+    m_inertiaNote = new QLabel(tr("The radii shown are √(I/m) of the tensor's diagonal; edit "
+                                  "the tensor below."),
                                massBox);
     m_inertiaNote->setWordWrap(true);
     m_inertiaNote->hide();
     mf->addRow(m_inertiaNote);
-    grid->addWidget(massBox, 0, 0);
+    // The six independent elements of the symmetric tensor (shown with a tensor only).
+    m_tensorBox = new QWidget(massBox);
+    auto* tf = new QFormLayout(m_tensorBox);
+    tf->setContentsMargins(0, 0, 0, 0);
+    struct TensorElement {
+        const char* name;
+        const char* label;
+        int i, j;
+    };
+    static const TensorElement elements[6] = {
+        {"vesselIxx", "Ixx", 0, 0}, {"vesselIyy", "Iyy", 1, 1}, {"vesselIzz", "Izz", 2, 2},
+        {"vesselIxy", "Ixy", 0, 1}, {"vesselIxz", "Ixz", 0, 2}, {"vesselIyz", "Iyz", 1, 2}};
+    for (const TensorElement& el : elements) {
+        const int i = el.i, j = el.j;
+        addNumberField(
+            tf, QLatin1String(el.label), QLatin1String(el.name),
+            QStringLiteral("inertia%1%2").arg(i).arg(j),
+            [i, j](const Vessel& v) { return v.inertiaAboutCog()(i, j); },
+            [i, j](Vessel& v, double x) {
+                if (v.inertiaTensor)
+                    (*v.inertiaTensor)(i, j) = (*v.inertiaTensor)(j, i) = x;
+            },
+            QStringLiteral("kg·m²"), [](const Vessel& v) { return v.inertiaTensor.has_value(); },
+            tr("this vessel gives radii of gyration: choose \"inertia tensor about G\" as its "
+               "mass distribution first"))
+            ->setToolTip(i == j ? tr("moment of inertia about the axis through G parallel to "
+                                     "body %1")
+                                      .arg(QLatin1Char("xyz"[i]))
+                                : tr("matrix element (%1, %2) = (%2, %1) of inertia_tensor, as "
+                                     "in the file (the product of inertia with its sign, "
+                                     "−∫ %3 %4 dm)")
+                                      .arg(i + 1)
+                                      .arg(j + 1)
+                                      .arg(QLatin1Char("xyz"[i]))
+                                      .arg(QLatin1Char("xyz"[j])));
+    }
+    m_tensorBox->hide();
+    mf->addRow(m_tensorBox);
+    col0->addWidget(massBox);
+    col0->addStretch(1);
+
+    // Hull particulars (roll damping formulas, Froude number).
+    auto* partBox = new QGroupBox(tr("Hull particulars"), formsWidget);
+    partBox->setToolTip(tr("used by the roll damping formulas and the Froude number"));
+    auto* pf = new QFormLayout(partBox);
+    struct Particular {
+        const char* name;
+        const char* key;
+        const char* label;
+        const char* unit;
+        double HullParticulars::*member;
+    };
+    static const Particular particulars[6] = {
+        {"vesselLpp", "lpp", QT_TR_NOOP("Length b.p. Lpp"), "m", &HullParticulars::lpp},
+        {"vesselBeam", "beam", QT_TR_NOOP("Waterline beam B"), "m", &HullParticulars::beam},
+        {"vesselHullDraft", "draft", QT_TR_NOOP("Mean draft T"), "m", &HullParticulars::draft},
+        {"vesselCb", "cb", QT_TR_NOOP("Block coefficient Cb"), "-", &HullParticulars::cb},
+        {"vesselCm", "cm", QT_TR_NOOP("Midship coefficient Cm"), "-", &HullParticulars::cm},
+        {"vesselBilgeRadius", "bilge_radius", QT_TR_NOOP("Bilge radius"), "m",
+         &HullParticulars::bilgeRadius}};
+    for (const Particular& p : particulars) {
+        double HullParticulars::*m = p.member;
+        addNumberField(
+            pf, tr(p.label), QLatin1String(p.name),
+            QStringLiteral("particulars.") + QLatin1String(p.key),
+            [m](const Vessel& v) { return v.particulars.*m; },
+            [m](Vessel& v, double x) { v.particulars.*m = x; }, QLatin1String(p.unit))
+            ->setToolTip(QStringLiteral("particulars.") + QLatin1String(p.key));
+    }
+    col1->addWidget(partBox);
+
+    // Roll damping.
+    auto* dampBox = new QGroupBox(tr("Roll damping"), formsWidget);
+    auto* df = new QFormLayout(dampBox);
+    m_rollModel = new QComboBox(dampBox);
+    m_rollModel->setObjectName(QStringLiteral("vesselRollDampingModel"));
+    m_rollModel->addItems({tr("none"), tr("percent of critical"), tr("Ikeda")});
+    m_rollModel->setItemData(0, tr("potential (radiation) damping only"), Qt::ToolTipRole);
+    m_rollModel->setItemData(1,
+                             tr("a percentage of critical damping added to the potential "
+                                "damping"),
+                             Qt::ToolTipRole);
+    m_rollModel->setItemData(2,
+                             tr("Ikeda's components from the hull particulars and the "
+                                "appendages"),
+                             Qt::ToolTipRole);
+    df->addRow(tr("Model"), m_rollModel);
+    connect(m_rollModel, &QComboBox::currentIndexChanged, this, [this](int i) {
+        if (!m_refreshing)
+            setRollDampingModel(i);
+    });
+    addNumberField(
+        df, tr("Added damping"), QStringLiteral("vesselPercentCritical"),
+        QStringLiteral("roll_damping.percent_critical"),
+        [](const Vessel& v) { return v.rollDamping.percentCritical; },
+        [](Vessel& v, double x) { v.rollDamping.percentCritical = x; }, tr("% of critical"),
+        [](const Vessel& v) { return v.rollDamping.model == RollDampingModel::PercentCritical; },
+        tr("the percentage of critical damping is used by the roll damping model \"percent of "
+           "critical\" only: choose that model first"))
+        ->setToolTip(tr("roll_damping.percent_critical, in [0, 100); used by the model "
+                        "\"percent of critical\" only"));
+    addNumberField(
+        df, tr("Reference roll amplitude"), QStringLiteral("vesselRollAmplitudeDeg"),
+        QStringLiteral("roll_damping.reference_roll_amplitude_deg"),
+        [](const Vessel& v) { return radToDeg(v.rollDamping.referenceRollAmplitude); },
+        [](Vessel& v, double x) { v.rollDamping.referenceRollAmplitude = degToRad(x); },
+        QStringLiteral("°"))
+        ->setToolTip(tr("roll_damping.reference_roll_amplitude_deg, degrees in (0, 45): the "
+                        "amplitude that linearises the roll damping for regular-wave RAOs"));
+    col1->addWidget(dampBox);
 
     // Natural roll period.
-    auto* rollBox = new QGroupBox(tr("Natural roll period (with added inertia)"), this);
+    auto* rollBox = new QGroupBox(tr("Natural roll period (with added inertia)"), formsWidget);
     auto* rf = new QFormLayout(rollBox);
     m_targetRoll = new QLineEdit(rollBox);
     m_targetRoll->setObjectName(QStringLiteral("vesselTargetRoll"));
@@ -176,7 +340,11 @@ VesselEditor::VesselEditor(StudyDocument* doc, QWidget* parent) : QWidget(parent
     rf->addRow(m_tuneResult);
     connect(m_tuneButton, &QPushButton::clicked, this, &VesselEditor::tune);
     connect(m_tuneCancel, &QPushButton::clicked, this, &VesselEditor::cancelTune);
-    grid->addWidget(rollBox, 1, 0);
+    col1->addWidget(rollBox);
+    col1->addStretch(1);
+    // Wide enough for both columns without a horizontal scroll bar.
+    scroll->setMinimumWidth(formsWidget->sizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width());
 
     // Appendages.
     auto* appBox = new QGroupBox(tr("Appendages (positions in body axes, m)"), this);
@@ -255,17 +423,53 @@ QLineEdit* VesselEditor::addNumberField(QFormLayout* form, const QString& label,
                                         const QString& objectName, const QString& field,
                                         std::function<double(const Vessel&)> get,
                                         std::function<void(Vessel&, double)> set,
-                                        const QString& unit)
+                                        const QString& unit, Applies applies, const QString& whyNot)
 {
     auto* e = new QLineEdit(form->parentWidget());
     e->setObjectName(objectName);
     form->addRow(QStringLiteral("%1 [%2]").arg(label, unit), e);
-    m_fields.push_back({e, field, std::move(get), std::move(set)});
+    m_fields.push_back({e, field, std::move(get), std::move(set), std::move(applies), whyNot});
     connect(e, &QLineEdit::editingFinished, this, [this, e] {
         if (!m_refreshing)
             commitField(e);
     });
     return e;
+}
+
+void VesselEditor::setInertiaKind(bool tensor)
+{
+    const std::optional<Vessel> current = currentVessel();
+    if (!current || current->inertiaTensor.has_value() == tensor)
+        return;
+    // One undo step; the vessel keeps exactly one of the two (vessel.h).
+    applyEdit(tensor ? tr("Use the inertia tensor") : tr("Use radii of gyration"), {},
+              [tensor](Vessel& v) {
+                  if (tensor) {
+                      // I = m diag(r²): the tensor the radii stand for (inertiaAboutCog()).
+                      v.inertiaTensor = v.inertiaAboutCog();
+                      v.radiiOfGyration.reset();
+                  } else {
+                      // r = √(I_ii / m); the products of inertia are dropped.
+                      const Eigen::Matrix3d t = v.inertiaAboutCog();
+                      Eigen::Vector3d r;
+                      for (int i = 0; i < 3; ++i)
+                          r[i] = v.mass > 0.0 ? std::sqrt(t(i, i) / v.mass) : 0.0;
+                      v.radiiOfGyration = r;
+                      v.inertiaTensor.reset();
+                  }
+              });
+}
+
+void VesselEditor::setRollDampingModel(int index)
+{
+    if (index < 0 || index > 2)
+        return;
+    const std::optional<Vessel> current = currentVessel();
+    const RollDampingModel model = static_cast<RollDampingModel>(index);
+    if (!current || current->rollDamping.model == model)
+        return;
+    applyEdit(tr("Change roll damping model"), QStringLiteral("roll_damping.model"),
+              [model](Vessel& v) { v.rollDamping.model = model; });
 }
 
 void VesselEditor::setRole(VesselRole role)
@@ -312,6 +516,12 @@ void VesselEditor::commitField(QLineEdit* edit)
                                  [edit](const Field& f) { return f.edit == edit; });
     if (it == m_fields.end())
         return;
+    if (!edit->isEnabled()) {
+        showError(it->whyNot.isEmpty() ? tr("%1 does not apply to this vessel").arg(it->field)
+                                       : it->whyNot);
+        refresh();
+        return;
+    }
     double x = 0;
     if (!parseNumber(edit->text(), &x)) {
         showError(tr("'%1' is not a number").arg(edit->text()));
@@ -369,10 +579,13 @@ void VesselEditor::refresh()
     m_fileLabel->setToolTip(path);
     for (const Field& f : m_fields) {
         f.edit->setText(num(f.get(v)));
-        const bool radius = f.field.startsWith(QLatin1String("radius"));
-        f.edit->setReadOnly(radius && !v.radiiOfGyration);
+        // A field that does not apply shows its derived (or stored) value greyed.
+        f.edit->setEnabled(!f.applies || f.applies(v));
     }
-    m_inertiaNote->setVisible(!v.radiiOfGyration);
+    m_inertiaKind->setCurrentIndex(v.inertiaTensor ? 1 : 0);
+    m_inertiaNote->setVisible(v.inertiaTensor.has_value());
+    m_tensorBox->setVisible(v.inertiaTensor.has_value());
+    m_rollModel->setCurrentIndex(static_cast<int>(v.rollDamping.model));
     m_targetRoll->setText(v.targetRollPeriod ? num(*v.targetRollPeriod) : QString());
 
     // Appendages: one row per entry.

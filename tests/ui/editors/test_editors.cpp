@@ -1,11 +1,15 @@
 // Widget tests of the study editors on the offscreen platform: the vessel properties editor
 // (mass and r44 edits undo and round-trip through save and reopen; a negative mass shows the
-// core's error text and changes nothing; appendage and point tables; roll-period tuning) and
-// the import dialog's generators (a generated box is kept by the study across save/reopen).
+// core's error text and changes nothing; appendage and point tables; loading condition with
+// trim/heel typed in degrees and stored in radians; hull particulars and roll damping; the
+// radii of gyration <-> inertia tensor switch; roll-period tuning) and the import dialog's
+// generators (a generated box is kept by the study across save/reopen).
 //
 // Reference values: the demo RHIB (resources/vessels/rhib.json): mass 7242 kg, r44 0.9357 m,
 // the radius `davit-cli vessel tune --by gyradius` found for its 2.4 s natural roll period
-// (commit f467598); every other expected value is an identity (what was typed or generated).
+// (commit f467598); every other expected value is an identity (what was typed or generated,
+// degrees -> radians by π/180, the tensor m·r² of the radii and back) or the core's own error
+// text for a refused value.
 
 #include "import_hull_dialog.h"
 #include "main_window.h"
@@ -14,6 +18,7 @@
 
 #include "base/error.h"
 #include "base/paths.h"
+#include "base/units.h"
 #include "hydro/bem/solver.h"
 #include "mesh/generators.h"
 #include "motion/vessel.h"
@@ -24,6 +29,8 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -34,6 +41,7 @@
 #include <QtTest>
 
 #include <filesystem>
+#include <functional>
 
 using namespace davit::ui;
 namespace fs = std::filesystem;
@@ -78,6 +86,9 @@ private slots:
     void vesselEditUndoSaveReopen();
     void negativeMassRefused();
     void appendagesAndPoints();
+    void loadingConditionInDegrees();
+    void particularsAndRollDamping();
+    void radiiInertiaTensorSwitch();
     void generatedBoxRoundTrips();
     void fileHullRoundTripsWithTransform();
     void tuneRollByGyradius();
@@ -278,6 +289,329 @@ void TestEditors::appendagesAndPoints()
     QVERIFY(w.findChild<QWidget*>(QStringLiteral("vesselWindow"))
                 ->grab()
                 .save(QStringLiteral(DAVIT_BINARY_DIR "/tests/ui/editors/vessel_editor.png")));
+    QVERIFY(w.waitIdle(60000));
+}
+
+namespace {
+
+/// The core's own error text for `change` applied to the document's vessel (empty: accepted).
+QString coreErrorText(StudyDocument* doc, VesselRole role,
+                      const std::function<void(davit::Vessel&)>& change)
+{
+    davit::Vessel v = doc->vessel(role);
+    change(v);
+    try {
+        StudyDocument::checkedVessel(v, doc->vesselPath(role).filename().string());
+    } catch (const davit::Error& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+
+/// The top-level keys of a JSON file.
+QStringList jsonKeys(const fs::path& p)
+{
+    return QJsonDocument::fromJson(fileBytes(p)).object().keys();
+}
+
+/// Checks that typing `text` into `field` is refused with exactly the core's text (when given)
+/// and changes neither the vessel nor the undo stack.
+void expectRefused(VesselEditor* e, StudyDocument* doc, const char* field, const QString& text,
+                   const QString& coreText, const QString& mustContain)
+{
+    const std::string before = davit::vesselToJson(doc->vessel(VesselRole::Boat));
+    const int steps = doc->undoStack()->count();
+    QVERIFY2(!e->setFieldText(QLatin1String(field), text), field);
+    if (!coreText.isEmpty())
+        QCOMPARE(e->errorText(), coreText);
+    QVERIFY2(e->errorText().contains(mustContain), qPrintable(e->errorText()));
+    QCOMPARE(davit::vesselToJson(doc->vessel(VesselRole::Boat)), before);
+    QCOMPARE(doc->undoStack()->count(), steps);
+}
+
+} // namespace
+
+void TestEditors::loadingConditionInDegrees()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    w.showVesselEditor(1);
+    VesselEditor* e = w.vesselEditor();
+    const davit::Vessel original = doc->vessel(VesselRole::Boat);
+    QCOMPARE(original.draft, 0.6641268486); // resources/vessels/rhib.json
+    QCOMPARE(fieldValue(e, "vesselTrimDeg"), 0.0);
+    QCOMPARE(fieldValue(e, "vesselHeelDeg"), 0.0);
+
+    // Degrees in, radians stored: 1.5° = π/120 = 0.026179938779914945 rad, −2.5° = −π/72 =
+    // −0.04363323129985824 rad (π from the definition; tolerance 1e-12, the JSON round trip
+    // through trim_deg costs a few ulps).
+    const double trimRad = 0.026179938779914945, heelRad = -0.04363323129985824;
+    const int steps0 = doc->undoStack()->count();
+    QVERIFY2(e->setFieldText(QStringLiteral("vesselTrimDeg"), QStringLiteral("1")),
+             qPrintable(e->errorText()));
+    QVERIFY2(e->setFieldText(QStringLiteral("vesselTrimDeg"), QStringLiteral("1.5")),
+             qPrintable(e->errorText()));
+    QCOMPARE(doc->undoStack()->count(), steps0 + 1); // repeated edits of one field merge
+    QVERIFY(e->setFieldText(QStringLiteral("vesselHeelDeg"), QStringLiteral("-2.5")));
+    QVERIFY(e->setFieldText(QStringLiteral("vesselDraft"), QStringLiteral("0.7")));
+    QCOMPARE(doc->undoStack()->count(), steps0 + 3);
+    QVERIFY(std::abs(doc->vessel(VesselRole::Boat).trim - trimRad) <= 1e-12);
+    QVERIFY(std::abs(doc->vessel(VesselRole::Boat).heel - heelRad) <= 1e-12);
+    QCOMPARE(doc->vessel(VesselRole::Boat).draft, 0.7);
+    QCOMPARE(fieldValue(e, "vesselTrimDeg"), 1.5); // shown in degrees again
+
+    // Refused by the core (vessel.cpp validate(): draft > 0, |trim| <= 10°, |heel| <= 20°).
+    expectRefused(e, doc, "vesselDraft", QStringLiteral("-0.5"),
+                  coreErrorText(doc, VesselRole::Boat, [](davit::Vessel& v) { v.draft = -0.5; }),
+                  QStringLiteral("draft"));
+    expectRefused(e, doc, "vesselTrimDeg", QStringLiteral("12"),
+                  coreErrorText(doc, VesselRole::Boat,
+                                [](davit::Vessel& v) { v.trim = davit::degToRad(12.0); }),
+                  QStringLiteral("trim_deg"));
+    expectRefused(e, doc, "vesselHeelDeg", QStringLiteral("25"),
+                  coreErrorText(doc, VesselRole::Boat,
+                                [](davit::Vessel& v) { v.heel = davit::degToRad(25.0); }),
+                  QStringLiteral("heel_deg"));
+    QCOMPARE(fieldValue(e, "vesselHeelDeg"), -2.5); // the field shows the vessel's value again
+
+    // Undo all three, redo all three.
+    for (int i = 0; i < 3; ++i)
+        doc->undoStack()->undo();
+    QCOMPARE(davit::vesselToJson(doc->vessel(VesselRole::Boat)), davit::vesselToJson(original));
+    QCOMPARE(fieldValue(e, "vesselDraft"), 0.6641268486);
+    QCOMPARE(fieldValue(e, "vesselTrimDeg"), 0.0);
+    for (int i = 0; i < 3; ++i)
+        doc->undoStack()->redo();
+    QVERIFY(std::abs(doc->vessel(VesselRole::Boat).trim - trimRad) <= 1e-12);
+
+    // Save and reopen: the written vessel file holds the loading condition.
+    QTemporaryDir dir;
+    doc->save(dir.filePath(QStringLiteral("loading.davit")));
+    const fs::path copy = doc->study().boat;
+    const davit::Vessel back = davit::readVessel(copy);
+    QVERIFY(std::abs(back.trim - trimRad) <= 1e-12);
+    QVERIFY(std::abs(back.heel - heelRad) <= 1e-12);
+    QCOMPARE(back.draft, 0.7);
+    StudyDocument reopened;
+    reopened.open(dir.filePath(QStringLiteral("loading.davit")));
+    QVERIFY(std::abs(reopened.vessel(VesselRole::Boat).trim - trimRad) <= 1e-12);
+    QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::particularsAndRollDamping()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    w.showVesselEditor(1);
+    VesselEditor* e = w.vesselEditor();
+    const davit::Vessel original = doc->vessel(VesselRole::Boat);
+    // resources/vessels/rhib.json: particulars and percent_critical 10, amplitude 5°.
+    QCOMPARE(fieldValue(e, "vesselLpp"), 9.35);
+    QCOMPARE(fieldValue(e, "vesselCb"), 0.433);
+    QCOMPARE(fieldValue(e, "vesselPercentCritical"), 10.0);
+    QCOMPARE(fieldValue(e, "vesselRollAmplitudeDeg"), 5.0);
+    auto* model = e->findChild<QComboBox*>(QStringLiteral("vesselRollDampingModel"));
+    QVERIFY(model);
+    QCOMPARE(model->currentIndex(), 1); // percent of critical
+    const int steps0 = doc->undoStack()->count();
+
+    // Hull particulars, each one undo step.
+    const std::pair<const char*, double> parts[] = {
+        {"vesselLpp", 9.5}, {"vesselBeam", 2.7}, {"vesselHullDraft", 0.65},
+        {"vesselCb", 0.45}, {"vesselCm", 0.6},   {"vesselBilgeRadius", 0.1}};
+    for (const auto& [name, value] : parts)
+        QVERIFY2(e->setFieldText(QLatin1String(name), QString::number(value)),
+                 qPrintable(e->errorText()));
+    QCOMPARE(doc->undoStack()->count(), steps0 + 6);
+    // Refused by the core: cb in (0, 1], cm in (0, 1], bilge radius in [0, beam/2].
+    expectRefused(
+        e, doc, "vesselCb", QStringLiteral("1.2"),
+        coreErrorText(doc, VesselRole::Boat, [](davit::Vessel& v) { v.particulars.cb = 1.2; }),
+        QStringLiteral("particulars.cb"));
+    expectRefused(
+        e, doc, "vesselCm", QStringLiteral("0"),
+        coreErrorText(doc, VesselRole::Boat, [](davit::Vessel& v) { v.particulars.cm = 0.0; }),
+        QStringLiteral("particulars.cm"));
+    expectRefused(e, doc, "vesselBilgeRadius", QStringLiteral("1.4"),
+                  coreErrorText(doc, VesselRole::Boat,
+                                [](davit::Vessel& v) { v.particulars.bilgeRadius = 1.4; }),
+                  QStringLiteral("bilge_radius"));
+    expectRefused(e, doc, "vesselLpp", QStringLiteral("-9"), {}, QStringLiteral("lpp"));
+
+    // Roll damping: Ikeda, then the amplitude (degrees in, rad stored), then percent of
+    // critical again with a new percentage.
+    model->setCurrentIndex(2);
+    QVERIFY2(e->errorText().isEmpty(), qPrintable(e->errorText()));
+    QCOMPARE(doc->vessel(VesselRole::Boat).rollDamping.model, davit::RollDampingModel::Ikeda);
+    QVERIFY(!e->findChild<QLineEdit*>(QStringLiteral("vesselPercentCritical"))->isEnabled());
+    // The percentage does not apply to Ikeda: refused, nothing changes.
+    expectRefused(e, doc, "vesselPercentCritical", QStringLiteral("7"), {},
+                  QStringLiteral("percent of critical"));
+    QVERIFY(e->setFieldText(QStringLiteral("vesselRollAmplitudeDeg"), QStringLiteral("7.5")));
+    // 7.5° = π/24 = 0.1308996938995747 rad.
+    const double ampRad = 0.1308996938995747;
+    QVERIFY(std::abs(doc->vessel(VesselRole::Boat).rollDamping.referenceRollAmplitude - ampRad) <=
+            1e-12);
+    expectRefused(e, doc, "vesselRollAmplitudeDeg", QStringLiteral("50"),
+                  coreErrorText(doc, VesselRole::Boat,
+                                [](davit::Vessel& v) {
+                                    v.rollDamping.referenceRollAmplitude = davit::degToRad(50.0);
+                                }),
+                  QStringLiteral("reference_roll_amplitude_deg"));
+    model->setCurrentIndex(1);
+    QVERIFY(e->findChild<QLineEdit*>(QStringLiteral("vesselPercentCritical"))->isEnabled());
+    QVERIFY(e->setFieldText(QStringLiteral("vesselPercentCritical"), QStringLiteral("12")));
+    expectRefused(e, doc, "vesselPercentCritical", QStringLiteral("100"),
+                  coreErrorText(doc, VesselRole::Boat,
+                                [](davit::Vessel& v) { v.rollDamping.percentCritical = 100.0; }),
+                  QStringLiteral("percent_critical"));
+    QCOMPARE(doc->undoStack()->count(), steps0 + 10);
+    const std::string edited = davit::vesselToJson(doc->vessel(VesselRole::Boat));
+
+    // Undo everything, redo everything.
+    for (int i = 0; i < 10; ++i)
+        doc->undoStack()->undo();
+    QCOMPARE(davit::vesselToJson(doc->vessel(VesselRole::Boat)), davit::vesselToJson(original));
+    QCOMPARE(fieldValue(e, "vesselLpp"), 9.35);
+    QCOMPARE(model->currentIndex(), 1);
+    QCOMPARE(fieldValue(e, "vesselPercentCritical"), 10.0);
+    for (int i = 0; i < 10; ++i)
+        doc->undoStack()->redo();
+    QCOMPARE(davit::vesselToJson(doc->vessel(VesselRole::Boat)), edited);
+
+    // Save and reopen: the written file holds them.
+    QTemporaryDir dir;
+    doc->save(dir.filePath(QStringLiteral("damping.davit")));
+    const davit::Vessel back = davit::readVessel(doc->study().boat);
+    for (const auto& [name, value] : parts) {
+        const davit::HullParticulars& p = back.particulars;
+        const double got = QLatin1String(name) == QLatin1String("vesselLpp")         ? p.lpp
+                           : QLatin1String(name) == QLatin1String("vesselBeam")      ? p.beam
+                           : QLatin1String(name) == QLatin1String("vesselHullDraft") ? p.draft
+                           : QLatin1String(name) == QLatin1String("vesselCb")        ? p.cb
+                           : QLatin1String(name) == QLatin1String("vesselCm")        ? p.cm
+                                                                              : p.bilgeRadius;
+        QCOMPARE(got, value);
+    }
+    QCOMPARE(back.draft, original.draft); // the loading draft is a different key
+    QCOMPARE(back.rollDamping.model, davit::RollDampingModel::PercentCritical);
+    QCOMPARE(back.rollDamping.percentCritical, 12.0);
+    QVERIFY(std::abs(back.rollDamping.referenceRollAmplitude - ampRad) <= 1e-12);
+    StudyDocument reopened;
+    reopened.open(dir.filePath(QStringLiteral("damping.davit")));
+    QCOMPARE(davit::vesselToJson(reopened.vessel(VesselRole::Boat)),
+             davit::vesselToJson(davit::readVessel(doc->study().boat)));
+    QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::radiiInertiaTensorSwitch()
+{
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    StudyDocument* doc = w.document();
+    w.showVesselEditor(1);
+    VesselEditor* e = w.vesselEditor();
+    const davit::Vessel original = doc->vessel(VesselRole::Boat);
+    auto* kind = e->findChild<QComboBox*>(QStringLiteral("vesselInertiaKind"));
+    QVERIFY(kind);
+    QCOMPARE(kind->currentIndex(), 0);
+    QVERIFY(!e->findChild<QLineEdit*>(QStringLiteral("vesselIxx"))->isVisibleTo(e));
+    // With radii the tensor does not apply: refused.
+    expectRefused(e, doc, "vesselIxx", QStringLiteral("7000"), {}, QStringLiteral("tensor"));
+
+    // Radii -> tensor: one undo step; diagonal m·r² (identity; rhib.json m = 7242 kg,
+    // r = 0.9357, 2.4, 2.4 m), products zero; tolerance 1e-9 relative.
+    const int steps0 = doc->undoStack()->count();
+    kind->setCurrentIndex(1);
+    QVERIFY2(e->errorText().isEmpty(), qPrintable(e->errorText()));
+    QCOMPARE(doc->undoStack()->count(), steps0 + 1);
+    const double m = 7242.0;
+    const Eigen::Vector3d r(0.9357, 2.4, 2.4);
+    davit::Vessel t = doc->vessel(VesselRole::Boat);
+    QVERIFY(t.inertiaTensor && !t.radiiOfGyration);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const double expected = i == j ? m * r[i] * r[i] : 0.0;
+            QVERIFY2(std::abs((*t.inertiaTensor)(i, j) - expected) <= 1e-9 * m * r[i] * r[i],
+                     qPrintable(QStringLiteral("I(%1,%2)").arg(i).arg(j)));
+        }
+    QVERIFY(e->findChild<QLineEdit*>(QStringLiteral("vesselIxx"))->isVisibleTo(e));
+    QVERIFY(std::abs(fieldValue(e, "vesselIyy") - m * 2.4 * 2.4) <= 1e-9 * m * 2.4 * 2.4);
+    QVERIFY(!e->findChild<QLineEdit*>(QStringLiteral("vesselR44"))->isEnabled());
+    QVERIFY(std::abs(fieldValue(e, "vesselR44") - 0.9357) <= 1e-9 * 0.9357); // √(Ixx/m)
+    QCoreApplication::processEvents(); // lay out the rows just shown before the picture
+    QVERIFY(w.findChild<QWidget*>(QStringLiteral("vesselWindow"))
+                ->grab()
+                .save(QStringLiteral(DAVIT_BINARY_DIR "/tests/ui/editors/vessel_tensor.png")));
+
+    // Edit elements: a product of inertia sets both symmetric entries.
+    QVERIFY2(e->setFieldText(QStringLiteral("vesselIxy"), QStringLiteral("150")),
+             qPrintable(e->errorText()));
+    QVERIFY(e->setFieldText(QStringLiteral("vesselIzz"), QStringLiteral("42000")));
+    t = doc->vessel(VesselRole::Boat);
+    QCOMPARE((*t.inertiaTensor)(0, 1), 150.0);
+    QCOMPARE((*t.inertiaTensor)(1, 0), 150.0);
+    QCOMPARE((*t.inertiaTensor)(2, 2), 42000.0);
+    QCOMPARE(doc->undoStack()->count(), steps0 + 3);
+    // Not positive definite (Ixy² > Ixx Iyy = 6341 · 41714 ≈ 2.6e8): the core refuses it.
+    expectRefused(e, doc, "vesselIxy", QStringLiteral("1e6"),
+                  coreErrorText(doc, VesselRole::Boat,
+                                [](davit::Vessel& v) {
+                                    (*v.inertiaTensor)(0, 1) = (*v.inertiaTensor)(1, 0) = 1e6;
+                                }),
+                  QStringLiteral("positive definite"));
+    // The radii do not apply to a tensor: refused.
+    expectRefused(e, doc, "vesselR44", QStringLiteral("1.0"), {}, QStringLiteral("tensor"));
+
+    // Undo / redo.
+    doc->undoStack()->undo();
+    doc->undoStack()->undo();
+    QCOMPARE((*doc->vessel(VesselRole::Boat).inertiaTensor)(0, 1), 0.0);
+    doc->undoStack()->undo();
+    QCOMPARE(davit::vesselToJson(doc->vessel(VesselRole::Boat)), davit::vesselToJson(original));
+    QCOMPARE(kind->currentIndex(), 0);
+    QVERIFY(e->findChild<QLineEdit*>(QStringLiteral("vesselR44"))->isEnabled());
+    for (int i = 0; i < 3; ++i)
+        doc->undoStack()->redo();
+    QCOMPARE(kind->currentIndex(), 1);
+
+    // Save: exactly one of the two keys, the tensor; reopen.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("tensor.davit"));
+    doc->save(path);
+    const fs::path copy = doc->study().boat;
+    QStringList keys = jsonKeys(copy);
+    QVERIFY(keys.contains(QStringLiteral("inertia_tensor")));
+    QVERIFY(!keys.contains(QStringLiteral("radii_of_gyration")));
+    davit::Vessel back = davit::readVessel(copy);
+    QVERIFY(back.inertiaTensor && !back.radiiOfGyration);
+    QCOMPARE((*back.inertiaTensor)(1, 0), 150.0);
+    QCOMPARE((*back.inertiaTensor)(2, 2), 42000.0);
+    QVERIFY(std::abs((*back.inertiaTensor)(0, 0) - m * r[0] * r[0]) <= 1e-9 * m * r[0] * r[0]);
+    StudyDocument reopened;
+    reopened.open(path);
+    QVERIFY(reopened.vessel(VesselRole::Boat).inertiaTensor.has_value());
+
+    // Tensor -> radii: r = √(I_ii/m) (identity), the products dropped; one undo step; saved
+    // with the radii key only.
+    const int steps1 = doc->undoStack()->count();
+    kind->setCurrentIndex(0);
+    QCOMPARE(doc->undoStack()->count(), steps1 + 1);
+    const davit::Vessel rv = doc->vessel(VesselRole::Boat);
+    QVERIFY(rv.radiiOfGyration && !rv.inertiaTensor);
+    const Eigen::Vector3d rBack(r[0], r[1], std::sqrt(42000.0 / m));
+    for (int i = 0; i < 3; ++i)
+        QVERIFY(std::abs((*rv.radiiOfGyration)[i] - rBack[i]) <= 1e-9 * rBack[i]);
+    QVERIFY(!e->findChild<QLineEdit*>(QStringLiteral("vesselIxx"))->isVisibleTo(e));
+    doc->save();
+    keys = jsonKeys(copy);
+    QVERIFY(keys.contains(QStringLiteral("radii_of_gyration")));
+    QVERIFY(!keys.contains(QStringLiteral("inertia_tensor")));
+    back = davit::readVessel(copy);
+    QVERIFY(back.radiiOfGyration && !back.inertiaTensor);
+    QVERIFY(std::abs(back.radiiOfGyration->z() - rBack[2]) <= 1e-9 * rBack[2]);
     QVERIFY(w.waitIdle(60000));
 }
 
