@@ -89,6 +89,14 @@ private slots:
                              out);
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.summary.value(QStringLiteral("solver_calls")).toInt() > 0);
+        // Issue 5: the pair (and each vessel alone) solves at every frequency of the demo
+        // study: a failed frequency is NaN and reported as a warning ("... failed ...").
+        const QJsonArray hydro = r.summary.value(QStringLiteral("hydrodynamics")).toArray();
+        QCOMPARE(hydro.size(), 3);
+        for (const auto& h : hydro)
+            QVERIFY(h.toObject().value(QStringLiteral("frequencies_computed")).toInt() > 0);
+        for (const auto& w : r.summary.value(QStringLiteral("warnings")).toArray())
+            QVERIFY2(!w.toString().contains(QStringLiteral("failed")), qPrintable(w.toString()));
         // The demo grid: 0..12 kn by 1 (13 speeds) x 0..345° by 15 (24 headings).
         for (const QString& p : kParameters)
             for (const QString& config : {QStringLiteral("alone"), QStringLiteral("interaction")}) {
