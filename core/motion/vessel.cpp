@@ -467,7 +467,10 @@ std::string vesselToJson(const Vessel& v)
         j["alongside_damping"] = toJson(Eigen::MatrixXd(v.alongsideDamping));
     json rd = {{"model", modelName(v.rollDamping.model)},
                {"reference_roll_amplitude_deg", radToDeg(v.rollDamping.referenceRollAmplitude)}};
-    if (v.rollDamping.model == RollDampingModel::PercentCritical)
+    // Kept also under another model (where it is not used) so that switching the model back
+    // and forth in the vessel editor does not lose the user's value.
+    if (v.rollDamping.model == RollDampingModel::PercentCritical ||
+        v.rollDamping.percentCritical != 0.0)
         rd["percent_critical"] = v.rollDamping.percentCritical;
     j["roll_damping"] = rd;
     if (v.targetRollPeriod)

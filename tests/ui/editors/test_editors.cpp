@@ -462,6 +462,9 @@ void TestEditors::particularsAndRollDamping()
                   QStringLiteral("reference_roll_amplitude_deg"));
     model->setCurrentIndex(1);
     QVERIFY(e->findChild<QLineEdit*>(QStringLiteral("vesselPercentCritical"))->isEnabled());
+    // Back to percent of critical: the file's 10 % survived the detour through Ikeda.
+    QCOMPARE(doc->vessel(VesselRole::Boat).rollDamping.percentCritical, 10.0);
+    QCOMPARE(fieldValue(e, "vesselPercentCritical"), 10.0);
     QVERIFY(e->setFieldText(QStringLiteral("vesselPercentCritical"), QStringLiteral("12")));
     expectRefused(e, doc, "vesselPercentCritical", QStringLiteral("100"),
                   coreErrorText(doc, VesselRole::Boat,
