@@ -16,19 +16,6 @@
 
 namespace davit::ui {
 
-Statistic studyStatistic(const Study& study)
-{
-    return study.statistic == "rms" ? Statistic::Rms : Statistic::Significant;
-}
-
-OperatorLimits studyLimits(const Study& study)
-{
-    OperatorLimits limits = OperatorLimits::defaults();
-    for (const auto& [name, value] : study.limits)
-        limits.setEdge(name, value, studyStatistic(study), "study");
-    return limits;
-}
-
 LimitsEditor::LimitsEditor(StudyDocument* doc, QWidget* parent) : QWidget(parent), m_doc(doc)
 {
     setObjectName(QStringLiteral("limitsEditor"));

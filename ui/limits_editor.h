@@ -9,11 +9,11 @@
 // study's value so that the default applies again. The study file cannot disable a limit (a
 // value must be > 0, Study::validate), so neither can the editor.
 //
-// studyLimits() is the same rule as the pipeline's (defaults, then the study's values in the
-// study's statistic, core/study/pipeline.cpp limitsOf); the GUI uses it to redraw contours
-// and the operability map after a limit edit without re-running anything but the grids.
+// The GUI redraws contours and the operability map after a limit edit with the pipeline's own
+// studyLimits() / studyStatistic() (core/study/pipeline.h), re-running nothing but the grids.
 
 #include "ops/limits.h"
+#include "study/pipeline.h"
 #include "study/study.h"
 
 #include <QWidget>
@@ -29,11 +29,6 @@ class QPushButton;
 namespace davit::ui {
 
 class StudyDocument;
-
-/// "significant" -> Significant, else Rms (Study::statistic).
-Statistic studyStatistic(const Study& study);
-/// Defaults of ops/limits.h overridden by study.limits (edge unit, study statistic).
-OperatorLimits studyLimits(const Study& study);
 
 class LimitsEditor : public QWidget {
     Q_OBJECT

@@ -4,9 +4,6 @@
 #include "base/paths.h"
 
 #include "ops/lar_statistics.h"
-#include "ops/limits.h"
-#include "seaway/spectrum.h"
-#include "seaway/spreading.h"
 #include "study/pipeline.h"
 
 #include <Eigen/Geometry>
@@ -173,14 +170,13 @@ CellCurves cellCurves(const StudyResults& results, int parameter, int speed, int
         c.raoInteraction.push_back(
             std::abs(tf.at(Configuration::Interaction, p, speed, heading, k)));
     }
-    // The sea of the run, with its directional spreading: the spectrum integrates to the cell's
-    // RMS² exactly as the polar grid's statistic (pipeline: the same makeSeaCondition call).
-    // (It cannot fail for the study the results came from; should it, no spectrum is drawn.)
-    const Study& s = results.setup.study;
+    // The sea of the run, with its directional spreading (the pipeline's own
+    // studySeaCondition): the spectrum integrates to the cell's RMS² exactly as the polar
+    // grid's statistic. (It cannot fail for the study the results came from; should it, no
+    // spectrum is drawn.)
     SeaCondition sea;
     try {
-        sea = makeSeaCondition(s.sea.name, s.sea.spectrum, s.sea.hs, s.sea.tp, s.sea.gamma,
-                               s.sea.spreadingS, s.headings);
+        sea = studySeaCondition(results.setup.study);
     } catch (const std::exception&) {
         return c;
     }

@@ -450,25 +450,6 @@ Vector6cd block(const Eigen::VectorXcd& xi, int body)
     return xi.segment<6>(6 * body);
 }
 
-SeaCondition seaOf(const Study& s)
-{
-    return makeSeaCondition(s.sea.name, s.sea.spectrum, s.sea.hs, s.sea.tp, s.sea.gamma,
-                            s.sea.spreadingS, s.headings);
-}
-
-Statistic statisticOf(const Study& s)
-{
-    return s.statistic == "rms" ? Statistic::Rms : Statistic::Significant;
-}
-
-OperatorLimits limitsOf(const Study& s)
-{
-    OperatorLimits limits = OperatorLimits::defaults();
-    for (const auto& [name, value] : s.limits)
-        limits.setEdge(name, value, statisticOf(s), "study");
-    return limits;
-}
-
 // ---- cached results after the panel method (issue 9) ------------------------------------------
 
 /// Version of the recipes below and of the code behind motions, statistics and grids: bump it
@@ -616,7 +597,7 @@ CellMotions cachedCells(const std::string& label, const MotionSystem& sys, const
 void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedback)
 {
     const Study& st = r.setup.study;
-    const SeaCondition sea = seaOf(st);
+    const SeaCondition sea = studySeaCondition(st);
     auto t0 = Clock::now();
     feedback.stage("motions");
     Systems sys = makeSystems(r, r.warnings);
@@ -687,8 +668,8 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
     r.grids = cachedResult<std::vector<PolarGrid>>(
         "polar grids", polarGridsKey(statisticsKey, st), store::kBlobPolar, cache, r,
         [&] {
-            const OperatorLimits limits = limitsOf(st);
-            return allLarPolarGrids(r.statistics, statisticOf(st), &limits);
+            const OperatorLimits limits = studyLimits(st);
+            return allLarPolarGrids(r.statistics, studyStatistic(st), &limits);
         },
         &store::encodePolarGrids, &store::decodePolarGrids);
     if (r.statistics.waveEnergyCoverage < 0.95)
@@ -840,6 +821,25 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     }
     rep.seconds = secondsSince(t0);
     return rep;
+}
+
+SeaCondition studySeaCondition(const Study& s)
+{
+    return makeSeaCondition(s.sea.name, s.sea.spectrum, s.sea.hs, s.sea.tp, s.sea.gamma,
+                            s.sea.spreadingS, s.headings);
+}
+
+Statistic studyStatistic(const Study& s)
+{
+    return s.statistic == "rms" ? Statistic::Rms : Statistic::Significant;
+}
+
+OperatorLimits studyLimits(const Study& s)
+{
+    OperatorLimits limits = OperatorLimits::defaults();
+    for (const auto& [name, value] : s.limits)
+        limits.setEdge(name, value, studyStatistic(s), "study");
+    return limits;
 }
 
 } // namespace davit

@@ -32,6 +32,7 @@
 #include "motion/vessel_hydro.h"
 #include "ops/lar_statistics.h"
 #include "ops/lar_transfer.h"
+#include "ops/limits.h"
 #include "ops/polar_grid.h"
 #include "study/study.h"
 
@@ -123,6 +124,14 @@ struct StudyResults {
 
 /// Runs the whole pipeline.
 StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback);
+
+/// The study's sea (spectrum, Hs, Tp, γ and cos^{2s} spreading on its heading grid), statistic
+/// ("rms" or significant) and operator limits (the defaults of ops/limits.h overridden by the
+/// study's values, in its statistic): what runStudy uses, for callers that redo a stage (the
+/// GUI's redraw after a limit edit, a cell's response spectrum).
+SeaCondition studySeaCondition(const Study& study);
+Statistic studyStatistic(const Study& study);
+OperatorLimits studyLimits(const Study& study);
 
 /// What-if: the sea state, spreading, statistic or limits of `study` changed (the rest must be
 /// the same as in `results.setup.study`, else InputError): recomputes motions (roll damping is
