@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -26,6 +27,44 @@ struct HydroBodyInfo {
     double yaw = 0.0;                                         ///< placement yaw, rad
     int nWetPanels = 0;
     int nLidPanels = 0;
+};
+
+/// An incident regular wave of the encounter-frequency scattering problem (forward speed,
+/// core/motion/forward_speed.h): direction μ it travels (rad, conventions.md) and its own wave
+/// frequency ω₀ (rad/s, wave number k₀ = ω₀²/g in deep water). Unit amplitude, potential
+/// φ_I = (i g/ω₀) e^{k₀ z} e^{−i k₀ (x cos μ + y sin μ)} (study frame).
+struct IncidentWave {
+    double direction = 0.0; ///< μ, rad
+    double omega = 0.0;     ///< ω₀, rad/s, > 0
+    bool operator==(const IncidentWave&) const = default;
+};
+
+/// Scattering of incident waves of their own wave number k₀ by the bodies held fixed, solved
+/// with the free-surface condition (and Green function) of ANOTHER frequency, the encounter
+/// frequency ω_e of the row that holds the set (K = ω_e²/g; K = 0 for the rigid free surface of
+/// HydroDatabase::scatteringZero). Body condition ∂φ_D/∂n = −∂φ_I/∂n. Stored at potential
+/// level, so that a consumer forms the pressure with its own operator −ρ(iω_e − U ∂/∂x):
+///   potential(j, w) = ∫_hulls φ_D n_j dS   (6N x nWaves, m⁴/s per unit wave amplitude; n_j the
+///     generalised normal of mode j about its body's reference point, n out of the body);
+///   fieldPotential(p, w) = φ_D at field point p (nPoints x nWaves, m²/s; z = 0).
+/// With U = 0 and ω_e = ω₀ the force iω₀ρ potential is the zero-speed diffraction force.
+struct ScatteringSet {
+    std::vector<IncidentWave> waves;
+    Eigen::MatrixXcd potential;
+    Eigen::MatrixXcd fieldPotential;
+    int nWaves() const { return static_cast<int>(waves.size()); }
+    /// Column of `wave` (direction and frequency each within 1e-9, so that grids written as
+    /// a + i·s and as rounded values match), -1 when absent.
+    int find(const IncidentWave& wave) const
+    {
+        for (int i = 0; i < nWaves(); ++i) {
+            const IncidentWave& w = waves[static_cast<std::size_t>(i)];
+            if (std::abs(w.direction - wave.direction) <= 1e-9 &&
+                std::abs(w.omega - wave.omega) <= 1e-9)
+                return i;
+        }
+        return -1;
+    }
 };
 
 /// Everything computed at one wave frequency.
@@ -53,6 +92,9 @@ struct HydroFrequencyResult {
     Eigen::MatrixXcd radiatedVelocity;
     Eigen::MatrixXcd diffractedVelocity;
     Eigen::MatrixXcd incidentVelocity;
+    /// Encounter-frequency scattering of the waves HydroOptions::scatteringWaves asked for at
+    /// this frequency (ω is then the encounter frequency of those waves); empty when none.
+    ScatteringSet scattering;
     bool ok = true;      ///< false: values are NaN and `failure` says why
     std::string failure; ///< reason when !ok
     /// Smallest reciprocal condition number (LAPACK 1-norm estimate) of the LU-factorised
@@ -96,6 +138,9 @@ struct HydroDatabase {
     std::vector<HydroFrequencyResult> frequencies; ///< ascending omega
     Eigen::MatrixXd addedMassZero;     ///< ω -> 0 limit (6N x 6N), empty if not computed
     Eigen::MatrixXd addedMassInfinity; ///< ω -> ∞ limit (6N x 6N), empty if not computed
+    /// Scattering at encounter frequency 0 (K = 0: rigid free surface, ∂φ/∂z = 0 on z = 0) of
+    /// the waves HydroOptions::scatteringWavesZero asked for (ScatteringSet); empty when none.
+    ScatteringSet scatteringZero;
     HydroChecks checks;
     /// Mirror planes the solver exploited: "none", "y = 0", "x = 0", "y = 0 and x = 0".
     std::string symmetry = "none";

@@ -41,6 +41,31 @@ Eigen::MatrixXcd stackRows(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b)
     return m;
 }
 
+/// The waves both sets hold, potentials stacked (a's rows then b's), a's field potentials.
+ScatteringSet stackScattering(const ScatteringSet& a, const ScatteringSet& b)
+{
+    ScatteringSet c;
+    std::vector<int> ia, ib;
+    for (int i = 0; i < a.nWaves(); ++i) {
+        const int j = b.find(a.waves[static_cast<std::size_t>(i)]);
+        if (j < 0)
+            continue;
+        c.waves.push_back(a.waves[static_cast<std::size_t>(i)]);
+        ia.push_back(i);
+        ib.push_back(j);
+    }
+    const auto nw = static_cast<Eigen::Index>(c.waves.size());
+    c.potential.resize(a.potential.rows() + b.potential.rows(), nw);
+    c.fieldPotential.resize(a.fieldPotential.rows(), nw);
+    for (Eigen::Index k = 0; k < nw; ++k) {
+        c.potential.col(k) << a.potential.col(ia[static_cast<std::size_t>(k)]),
+            b.potential.col(ib[static_cast<std::size_t>(k)]);
+        if (a.fieldPotential.rows())
+            c.fieldPotential.col(k) = a.fieldPotential.col(ia[static_cast<std::size_t>(k)]);
+    }
+    return c;
+}
+
 } // namespace
 
 HydroDatabase combineWithoutInteraction(const HydroDatabase& a, const HydroDatabase& b)
@@ -71,6 +96,7 @@ HydroDatabase combineWithoutInteraction(const HydroDatabase& a, const HydroDatab
         c.addedMassZero = blockDiagonal(a.addedMassZero, b.addedMassZero);
     if (a.addedMassInfinity.size() && b.addedMassInfinity.size())
         c.addedMassInfinity = blockDiagonal(a.addedMassInfinity, b.addedMassInfinity);
+    c.scatteringZero = stackScattering(a.scatteringZero, b.scatteringZero);
     for (std::size_t i = 0; i < a.frequencies.size(); ++i) {
         const HydroFrequencyResult& fa = a.frequencies[i];
         const HydroFrequencyResult& fb = b.frequencies[i];
@@ -91,6 +117,7 @@ HydroDatabase combineWithoutInteraction(const HydroDatabase& a, const HydroDatab
             f.radiatedElevation.leftCols(6) = fa.radiatedElevation;
         }
         f.reciprocalCondition = std::min(fa.reciprocalCondition, fb.reciprocalCondition);
+        f.scattering = stackScattering(fa.scattering, fb.scattering);
         c.frequencies.push_back(std::move(f));
     }
     return c;

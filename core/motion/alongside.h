@@ -37,7 +37,8 @@ Eigen::MatrixXd alongsideCoupling(const Matrix6d& k, const Eigen::Vector3d& ship
 /// The two single-body databases a (body 0) and b (body 1) as one two-body database WITHOUT
 /// hydrodynamic interaction: A, B (and their ω -> 0, ∞ limits when both have them) block
 /// diagonal, excitation stacked; field points, diffracted and radiated elevation are a's (the
-/// columns of b's modes are zero: the elevation of the "alone" configuration is the ship's).
+/// columns of b's modes are zero: the elevation of the "alone" configuration is the ship's);
+/// the scattering sets keep the waves both hold (potentials stacked, a's field potentials).
 /// Requires the same headings and the same frequencies (1e-9 rad/s); a frequency failed in
 /// either is failed in the result. Throws InputError otherwise.
 HydroDatabase combineWithoutInteraction(const HydroDatabase& a, const HydroDatabase& b);

@@ -111,7 +111,7 @@ RadiationCoefficients interpolateRadiation(const HydroDatabase& db, double omega
         const Eigen::MatrixXd& a0 =
             db.addedMassZero.size() == lo.addedMass.size() ? db.addedMassZero : lo.addedMass;
         r.addedMass = (1.0 - t) * a0 + t * lo.addedMass;
-        r.damping = t * lo.damping;
+        r.damping = t * t * lo.damping; // B = O(ω³) or faster in 3D deep water (header)
         r.extrapolated = true;
     } else if (b.above) {
         const HydroFrequencyResult& hi = *f.back();
@@ -166,7 +166,7 @@ Eigen::MatrixXcd interpolateRadiatedElevation(const HydroDatabase& db, double om
     const Bracket b = bracket(f, omega);
     if (b.below) {
         const double t = f.front()->omega > 0.0 ? std::max(omega, 0.0) / f.front()->omega : 1.0;
-        return t * f.front()->radiatedElevation;
+        return t * t * f.front()->radiatedElevation; // η = (ω²/g) ψ per unit motion
     }
     return lerp<Eigen::MatrixXcd>(f, b, [](const auto& x) { return x.radiatedElevation; });
 }
@@ -192,6 +192,54 @@ Eigen::VectorXcd interpolateDiffractedElevation(const HydroDatabase& db, int hea
     for (std::size_t p = 0; p < np; ++p)
         v(static_cast<int>(p)) /= phaseShift(k, mu, db.fieldPoints[p]);
     return v;
+}
+
+ScatteringCoefficients interpolateScattering(const HydroDatabase& db, const IncidentWave& wave,
+                                             double omegaE)
+{
+    DAVIT_REQUIRE(omegaE >= 0.0 && std::isfinite(omegaE),
+                  "scattering is interpolated at |ω_e| >= 0 rad/s", std::to_string(omegaE));
+    // Rows: the K = 0 set (when present) at ω_e = 0, then every successful frequency.
+    struct Row {
+        double omega;
+        const ScatteringSet* set;
+    };
+    std::vector<Row> rows;
+    if (db.scatteringZero.nWaves() > 0)
+        rows.push_back({0.0, &db.scatteringZero});
+    for (const HydroFrequencyResult& f : db.frequencies)
+        if (f.ok)
+            rows.push_back({f.omega, &f.scattering});
+    ScatteringCoefficients out;
+    if (rows.empty())
+        return out;
+    auto take = [&](const Row& r, Eigen::VectorXcd& p, Eigen::VectorXcd& fp) {
+        const int c = r.set->find(wave);
+        if (c < 0)
+            return false;
+        p = r.set->potential.col(c);
+        fp = r.set->fieldPotential.rows() ? Eigen::VectorXcd(r.set->fieldPotential.col(c))
+                                          : Eigen::VectorXcd();
+        return true;
+    };
+    constexpr double tol = 1e-9; // rad/s: on a row (the plan of forward_speed.h uses the same)
+    std::size_t i = 0;
+    while (i + 1 < rows.size() && rows[i + 1].omega <= omegaE + tol)
+        ++i;
+    out.extrapolated = omegaE < rows.front().omega - tol || omegaE > rows.back().omega + tol;
+    if (std::abs(rows[i].omega - omegaE) <= tol || out.extrapolated || i + 1 == rows.size()) {
+        out.found = take(rows[i], out.potential, out.fieldPotential);
+        return out;
+    }
+    Eigen::VectorXcd p1, f1;
+    if (!take(rows[i], out.potential, out.fieldPotential) || !take(rows[i + 1], p1, f1))
+        return out;
+    const double t = (omegaE - rows[i].omega) / (rows[i + 1].omega - rows[i].omega);
+    out.potential = (1.0 - t) * out.potential + t * p1;
+    if (out.fieldPotential.size() == f1.size())
+        out.fieldPotential = (1.0 - t) * out.fieldPotential + t * f1;
+    out.found = true;
+    return out;
 }
 
 int findHeading(const HydroDatabase& db, double heading)

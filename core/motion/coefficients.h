@@ -5,8 +5,11 @@
 //   - piecewise linear in ω between neighbouring computed frequencies; frequencies that failed
 //     (HydroFrequencyResult::ok == false) are skipped;
 //   - below the lowest computed frequency ω₁: A is linear between A(0) (addedMassZero, when the
-//     database has it; otherwise A(ω₁) is held) at ω = 0 and A(ω₁); B is linear between 0 at
-//     ω = 0 (radiation damping vanishes in the zero-frequency limit) and B(ω₁);
+//     database has it; otherwise A(ω₁) is held) at ω = 0 and A(ω₁); B is quadratic,
+//     B(ω₁) (ω/ω₁)²: radiation damping vanishes in the zero-frequency limit, in 3D deep water
+//     like ω³ or faster (Haskind: B ∝ ω k |X|²), and the quadratic rule is the lowest order
+//     that keeps B/ω -> 0, which the forward-speed terms U² B/ω_e need (forward_speed.h); the
+//     radiated elevation per unit motion, (ω²/g) ψ, is quadratic the same way;
 //   - above the highest ω_n: A is linear from A(ω_n) towards A(∞) (addedMassInfinity) over
 //     [ω_n, 2 ω_n] and equal to A(∞) beyond (held at A(ω_n) without A(∞)); B is held at
 //     B(ω_n) ω_n / ω (decaying);
@@ -51,6 +54,21 @@ Eigen::MatrixXcd interpolateRadiatedElevation(const HydroDatabase& db, double om
 /// Diffracted (scattered) elevation per unit wave amplitude at the field points (nPoints),
 /// heading index `heading`, wave frequency ω.
 Eigen::VectorXcd interpolateDiffractedElevation(const HydroDatabase& db, int heading, double omega);
+
+/// Encounter-frequency scattering of `wave` (hydro_result.h ScatteringSet) at |ω_e| >= 0:
+/// potential integrals ∫φ_D n dS (6N) and field potentials (nPoints), linear in |ω_e| between
+/// the two rows that bracket it (the K = 0 row db.scatteringZero at ω_e = 0 included; a row
+/// within 1e-9 rad/s is used alone; above the top row the top row is held and flagged).
+/// found = false when a row needed does not hold the wave (the database was built for other
+/// speeds, headings or wave frequencies, or has no scattering at all).
+struct ScatteringCoefficients {
+    Eigen::VectorXcd potential;
+    Eigen::VectorXcd fieldPotential;
+    bool found = false;
+    bool extrapolated = false;
+};
+ScatteringCoefficients interpolateScattering(const HydroDatabase& db, const IncidentWave& wave,
+                                             double omegaE);
 
 /// Index of `heading` (rad) in db.headings (compared modulo 2π within 1e-6 rad). Throws
 /// InputError listing the available headings in degrees when it is not there.

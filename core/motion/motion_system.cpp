@@ -32,49 +32,82 @@ void MotionSystem::validate() const
                   std::to_string(n));
 }
 
+namespace {
+
+/// The wave whose scattering serves the cell (forward_speed.h: ω_e < 0 uses the conjugate
+/// problem of the opposite wave).
+IncidentWave scatteringWave(double mu, double omega, double omegaE)
+{
+    return omegaE >= 0.0 ? IncidentWave{mu, omega} : IncidentWave{oppositeDirection(mu), omega};
+}
+
+} // namespace
+
 MotionEquations assembleMotions(const MotionSystem& sys, double speed, int heading, double omega)
 {
     sys.validate();
     const HydroDatabase& db = *sys.hydro;
-    DAVIT_REQUIRE(omega > 0.0, "wave frequency must be > 0 rad/s", std::to_string(omega));
+    DAVIT_REQUIRE(omega > 0.0 && std::isfinite(omega), "wave frequency must be > 0 rad/s",
+                  std::to_string(omega));
+    DAVIT_REQUIRE(std::isfinite(speed), "ship speed must be finite", std::to_string(speed));
     const int n = sys.nModes();
     const double mu = db.headings.at(static_cast<std::size_t>(heading));
     const double k = waveNumber(omega, db.g, db.depth);
     MotionEquations eq;
     eq.omegaE = encounterFrequency(omega, k, speed, mu);
     const double w = std::abs(eq.omegaE);
-    const double wLow = frequencyRange(db).first;
-    const double wSpeed = std::max(w, wLow); // floor for the STF terms
+    const double u = sys.speedCorrections ? speed : 0.0; // speed in the pressure and m-terms
 
-    RadiationCoefficients rad = interpolateRadiation(db, w);
-    ExcitationCoefficients exc = interpolateExcitation(db, heading, omega);
-    eq.extrapolated = rad.extrapolated || exc.extrapolated || w < wLow;
-
+    const RadiationCoefficients rad = interpolateRadiation(db, w);
+    const ExcitationCoefficients exc = interpolateExcitation(db, heading, omega);
+    const bool zeroBelow = db.addedMassZero.size() == rad.addedMass.size();
+    eq.belowGrid = w < frequencyRange(db).first;
+    eq.extrapolated = exc.extrapolated || (rad.extrapolated && !(eq.belowGrid && zeroBelow));
     eq.addedMass = rad.addedMass;
     eq.damping = rad.damping;
-    Eigen::VectorXcd diffraction = exc.diffraction;
-    if (sys.speedCorrections && speed != 0.0) {
-        speedCorrectRadiation(rad.addedMass, rad.damping, wSpeed, speed, eq.addedMass, eq.damping);
-        diffraction =
-            speedCorrectDiffraction(exc.diffraction, eq.omegaE < 0.0 ? -wSpeed : wSpeed, speed);
+    eq.radiationImpedance = radiationImpedance(rad.addedMass, rad.damping, w, u);
+
+    // Diffraction: the encounter-frequency scattering of the true incident wave when the
+    // database holds it; otherwise the zero-speed diffraction at ω₀ under the same operator.
+    const ScatteringCoefficients sc =
+        interpolateScattering(db, scatteringWave(mu, omega, eq.omegaE), w);
+    Eigen::VectorXcd diffraction;
+    if (sc.found) {
+        const Eigen::VectorXcd p =
+            eq.omegaE >= 0.0 ? sc.potential : Eigen::VectorXcd(-sc.potential.conjugate());
+        diffraction = scatteringForce(p, eq.omegaE, u, db.rho);
+        eq.encounterScattering = true;
+        eq.extrapolated = eq.extrapolated || sc.extrapolated;
+    } else if (speed == 0.0) {
+        diffraction = exc.diffraction;
+    } else {
+        diffraction = waveFrequencyDiffraction(exc.diffraction, omega, eq.omegaE, u, db.rho);
     }
     eq.force = exc.froudeKrylov + diffraction;
 
     eq.mass = Eigen::MatrixXd::Zero(n, n);
     eq.stiffness = Eigen::MatrixXd::Zero(n, n);
+    Eigen::MatrixXd extra = Eigen::MatrixXd::Zero(n, n); // viscous, external, coupling damping
     for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b) {
         const MotionBody& body = sys.bodies[static_cast<std::size_t>(b)];
         eq.mass.block<6, 6>(6 * b, 6 * b) = body.mass;
         eq.stiffness.block<6, 6>(6 * b, 6 * b) = body.stiffness + body.externalStiffness;
-        Matrix6d extra = body.externalDamping;
+        extra.block<6, 6>(6 * b, 6 * b) = body.externalDamping;
         if (body.viscousDamping)
-            extra += body.viscousDamping(speed, w, body.rollVelocityAmplitude);
-        eq.damping.block<6, 6>(6 * b, 6 * b) += extra;
+            extra.block<6, 6>(6 * b, 6 * b) +=
+                body.viscousDamping(speed, w, body.rollVelocityAmplitude);
     }
     if (sys.couplingStiffness.size())
         eq.stiffness += sys.couplingStiffness;
     if (sys.couplingDamping.size())
-        eq.damping += sys.couplingDamping;
+        extra += sys.couplingDamping;
+    eq.damping += extra;
+    eq.dynamic = (-w * w * eq.mass + eq.stiffness).cast<cd>() + eq.radiationImpedance +
+                 cd(0.0, w) * extra.cast<cd>();
+    if (w > 0.0) { // effective speed-corrected A and B for inspection
+        eq.addedMass = -eq.radiationImpedance.real() / (w * w);
+        eq.damping = eq.radiationImpedance.imag() / w + extra;
+    }
     return eq;
 }
 
@@ -82,17 +115,17 @@ MotionSolution solveMotions(const MotionSystem& sys, double speed, int heading, 
 {
     MotionEquations eq = assembleMotions(sys, speed, heading, omega);
     const double w = std::abs(eq.omegaE);
-    const Eigen::MatrixXcd z = (-w * w * (eq.mass + eq.addedMass) + eq.stiffness).cast<cd>() +
-                               cd(0.0, w) * eq.damping.cast<cd>();
     const bool following = eq.omegaE < 0.0;
     const Eigen::VectorXcd rhs = following ? Eigen::VectorXcd(eq.force.conjugate()) : eq.force;
-    Eigen::PartialPivLU<Eigen::MatrixXcd> lu(z);
+    Eigen::PartialPivLU<Eigen::MatrixXcd> lu(eq.dynamic);
     MotionSolution s;
     s.speed = speed;
     s.heading = sys.hydro->headings[static_cast<std::size_t>(heading)];
     s.omega = omega;
     s.omegaE = eq.omegaE;
     s.extrapolated = eq.extrapolated;
+    s.belowGrid = eq.belowGrid;
+    s.encounterScattering = eq.encounterScattering;
     // A free mode without restoring (surge, sway, yaw) at ω_e -> 0 makes the matrix singular:
     // check the conditioning rather than trusting the LU.
     const double rcond = lu.rcond();
@@ -102,14 +135,25 @@ MotionSolution solveMotions(const MotionSystem& sys, double speed, int heading, 
                                  " rad/s, ω_e = " + std::to_string(eq.omegaE) + " rad/s, rcond " +
                                  std::to_string(rcond),
                              "> 1e-14",
-                             "avoid ω_e ≈ 0 (following seas at the wave speed) or add external "
-                             "stiffness for modes without restoring");
+                             "modes without restoring (surge, sway, yaw) need the restraints of "
+                             "the vessel file (external_stiffness, alongside_stiffness) near "
+                             "ω_e = 0 (following seas at the wave speed)");
     s.xi = lu.solve(rhs);
     if (following)
         s.xi = s.xi.conjugate();
     if (!s.xi.allFinite())
         throw NumericalError("the motion solution is not finite",
                              "ω = " + std::to_string(omega) + " rad/s");
+    // Restraint-governed: for sway or yaw of some body the restraint stiffness (external and
+    // coupling, i.e. the total minus the hydrostatic part) exceeds the inertia ω_e² (M + A).
+    for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
+        for (int j : {1, 5}) {
+            const int i = 6 * b + j;
+            const double restraint =
+                eq.stiffness(i, i) - sys.bodies[static_cast<std::size_t>(b)].stiffness(j, j);
+            if (std::abs(restraint) > w * w * std::abs(eq.mass(i, i) + eq.addedMass(i, i)))
+                s.restraintGoverned = true;
+        }
     return s;
 }
 
@@ -175,17 +219,37 @@ ElevationParts freeSurfaceElevation(const MotionSystem& sys, const MotionSolutio
     const int h = findHeading(db, s.heading);
     const Eigen::Vector3d& p = db.fieldPoints[static_cast<std::size_t>(fieldPoint)];
     const double k = waveNumber(s.omega, db.g, db.depth);
+    const double w = std::abs(s.omegaE);
+    const double u = sys.speedCorrections ? s.speed : 0.0;
     ElevationParts e;
     e.incident =
         std::exp(cd(0.0, -k * (p.x() * std::cos(s.heading) + p.y() * std::sin(s.heading))));
-    e.diffracted = interpolateDiffractedElevation(db, h, s.omega)(fieldPoint);
-    const Eigen::MatrixXcd r = interpolateRadiatedElevation(db, std::abs(s.omegaE));
+    // Scattered wave at ω_e: η = −(iω_e/g) φ_D on z = 0 (the free-surface condition of ω_e).
+    const ScatteringCoefficients sc = interpolateScattering(
+        db, scatteringWave(db.headings[static_cast<std::size_t>(h)], s.omega, s.omegaE), w);
+    if (sc.found && sc.fieldPotential.size() > fieldPoint) {
+        const cd phi = s.omegaE >= 0.0 ? sc.fieldPotential(fieldPoint)
+                                       : -std::conj(sc.fieldPotential(fieldPoint));
+        e.diffracted = cd(0.0, -s.omegaE / db.g) * phi;
+    } else {
+        e.diffracted = interpolateDiffractedElevation(db, h, s.omega)(fieldPoint);
+    }
+    // Radiated wave of the motion at |ω_e|, with the m-term potentials (pitch radiates the heave
+    // potential times c = U/(iω_e), yaw minus the sway one: forward_speed.h); for ω_e < 0 that
+    // of conj(ξ) at |ω_e|, conjugated back.
+    const Eigen::MatrixXcd r = interpolateRadiatedElevation(db, w);
     if (r.rows() > fieldPoint) {
-        // For ω_e < 0 the radiated wave of ξ at |ω_e| is that of conj(ξ), conjugated back.
-        if (s.omegaE < 0.0)
-            e.radiated = std::conj((r.row(fieldPoint) * s.xi.conjugate())(0));
-        else
-            e.radiated = (r.row(fieldPoint) * s.xi)(0);
+        const Eigen::VectorXcd xi = s.omegaE < 0.0 ? Eigen::VectorXcd(s.xi.conjugate()) : s.xi;
+        Eigen::VectorXcd q = xi;
+        if (u != 0.0 && w > 0.0) {
+            const cd c = u / cd(0.0, w);
+            for (int b = 0; b < static_cast<int>(xi.size()) / 6; ++b) {
+                q(6 * b + 2) += c * xi(6 * b + 4);
+                q(6 * b + 1) -= c * xi(6 * b + 5);
+            }
+        }
+        const cd eta = (r.row(fieldPoint) * q)(0);
+        e.radiated = s.omegaE < 0.0 ? std::conj(eta) : eta;
     }
     return e;
 }

@@ -3,18 +3,25 @@
 // transfer functions derived from them (conventions.md; e^{iω_e t}; phases relative to the
 // incident wave crest at the study origin; per unit wave amplitude):
 //
-//   [ −ω_e² (M + A(U, ω_e)) + iω_e (B(U, ω_e) + B_visc(U, |ω_e|) + B_ext) + C + C_ext ] ξ
-//       = F(U, ω, μ)
+//   [ −ω_e² M + Z(U, ω_e) + iω_e (B_visc(U, |ω_e|) + B_ext) + C + C_ext ] ξ = F(U, ω, μ)
 //
 // M, C, B_visc, B_ext, C_ext per body (block diagonal) plus optional 6N x 6N coupling matrices
-// between bodies (lines, fenders); A, B, F from the database with the forward-speed correction
-// of forward_speed.h, A and B at ω_e, F at the wave frequency ω (coefficients.h documents the
-// interpolation). N = 1 is a vessel alone, N = 2 the coupled 12-DOF pair.
+// between bodies (lines, fenders); Z the radiation impedance at speed and F = F_FK(ω) + F_D,
+// both of forward_speed.h: A, B at ω_e, Froude–Krylov at the wave frequency ω, diffraction from
+// the encounter-frequency scattering of the true incident wave when the database holds it
+// (ScatteringSet; otherwise the zero-speed diffraction at ω under the same pressure operator,
+// flagged by encounterScattering = false). coefficients.h documents the interpolation.
+// N = 1 is a vessel alone, N = 2 the coupled 12-DOF pair.
 // Following seas with ω_e < 0: the motion Re{ξ e^{iω_e t}} = Re{ξ̄ e^{i|ω_e| t}}, so the
 // system is solved at |ω_e| for F̄ and ξ = conj(ξ'); velocities are iω_e ξ with the signed ω_e.
-// Where |ω_e| is below the lowest computed frequency ω₁ the speed terms use ω₁ in place of ω_e
-// (the STF terms U/ω_e² would diverge; there the coefficients are extrapolated anyway) and the
-// result is flagged `extrapolated`.
+// Between ω_e = 0 and the lowest computed frequency ω₁ the coefficients are interpolated from
+// the ω -> 0 limits (A(0), B = 0, the K = 0 scattering) — `belowGrid`, not extrapolated when
+// the database has those limits; above the highest frequency they are held and the result is
+// flagged `extrapolated`.
+// Modes without hydrostatic restoring (surge, sway, yaw) are held near ω_e = 0 only by the
+// restraints of the model: external stiffness/damping of each vessel (autopilot, helm) and the
+// coupling (the boat's alongside lines, motion/alongside.h); a solution where they outweigh the
+// inertia of sway or yaw is flagged `restraintGoverned`.
 
 #include "base/feedback.h"
 #include "hydro/hydro_result.h"
@@ -66,21 +73,31 @@ struct MotionSystem {
 
 struct MotionSolution {
     double speed = 0.0, heading = 0.0, omega = 0.0, omegaE = 0.0;
-    Eigen::VectorXcd xi;       ///< 6N motion transfer functions (m/m, rad/m)
-    bool extrapolated = false; ///< ω or ω_e outside the computed range
+    Eigen::VectorXcd xi;              ///< 6N motion transfer functions (m/m, rad/m)
+    bool extrapolated = false;        ///< ω or ω_e outside the computed range
+    bool belowGrid = false;           ///< |ω_e| between 0 and the lowest computed frequency
+    bool encounterScattering = false; ///< diffraction from the ω_e scattering (header)
+    bool restraintGoverned = false;   ///< sway or yaw held by restraints more than by inertia
 };
 
 /// Solves the equations of motion at speed U (m/s), heading index (database), wave frequency
 /// ω (rad/s). Throws NumericalError when the system is singular.
 MotionSolution solveMotions(const MotionSystem& system, double speed, int heading, double omega);
 
-/// The dynamic matrix and right-hand side actually solved (for inspection and tests), at
-/// the signed ω_e; for ω_e < 0 see the header comment.
+/// The dynamic matrix and right-hand side actually solved (for inspection and tests); for
+/// ω_e < 0 see the header comment (`dynamic` is at |ω_e|, `force` at the signed ω_e).
 struct MotionEquations {
-    Eigen::MatrixXd mass, addedMass, damping, stiffness; ///< totals, 6N x 6N
+    Eigen::MatrixXd mass, stiffness; ///< totals, 6N x 6N
+    /// For ω_e ≠ 0 the effective speed-corrected A = −Re Z/ω_e² and B = Im Z/ω_e + damping of
+    /// the model; at ω_e = 0 the zero-speed A(0) and the model's damping.
+    Eigen::MatrixXd addedMass, damping;
+    Eigen::MatrixXcd radiationImpedance; ///< Z(U, |ω_e|), forward_speed.h
+    Eigen::MatrixXcd dynamic;            ///< −ω_e² M + Z + iω_e B_model + C at |ω_e|
     Eigen::VectorXcd force;
     double omegaE = 0.0;
     bool extrapolated = false;
+    bool belowGrid = false;
+    bool encounterScattering = false;
 };
 MotionEquations assembleMotions(const MotionSystem& system, double speed, int heading,
                                 double omega);
@@ -119,9 +136,12 @@ inline Eigen::Vector3cd pointAcceleration(const Eigen::Vector3cd& s, double omeg
     return -omegaE * omegaE * s;
 }
 
-/// Free-surface elevation at field point `fieldPoint` of the database (per unit wave amplitude):
-/// incident + diffracted (at ω) + Σ_j radiated_j(ω_e) ξ_j. Zero-speed field transfer functions
-/// (the elevation is not speed-corrected).
+/// Free-surface elevation at field point `fieldPoint` of the database (per unit wave amplitude),
+/// in the moving frame: incident e^{−ik₀(x cos μ + y sin μ)} + scattered (−(iω_e/g) φ_D of the
+/// encounter-frequency scattering; the zero-speed diffracted elevation at ω when the database
+/// has no scattering set) + radiated at |ω_e| by ξ with the m-term potentials of
+/// forward_speed.h. The convective part U ∂φ/∂x of the elevation is neglected, consistently with
+/// the zero-speed free-surface condition at ω_e.
 struct ElevationParts {
     std::complex<double> incident, diffracted, radiated;
     std::complex<double> total() const { return incident + diffracted + radiated; }

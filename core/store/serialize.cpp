@@ -12,9 +12,9 @@ namespace {
 constexpr std::string_view kFrequencyMagic = "DHF1";
 // Version 2 added reciprocalCondition (rows) and symmetry, nUnknowns, timings (run data);
 // version 1 blobs are still read (those members keep their defaults).
-constexpr std::uint16_t kFrequencyVersion = 2;
+constexpr std::uint16_t kFrequencyVersion = 3; // 3: encounter-frequency scattering set
 constexpr std::string_view kRunMagic = "DHR1";
-constexpr std::uint16_t kRunVersion = 2;
+constexpr std::uint16_t kRunVersion = 3; // 3: K = 0 scattering set
 constexpr std::string_view kMotionMagic = "DMC1";
 constexpr std::uint16_t kMotionVersion = 1;
 constexpr std::string_view kStatisticsMagic = "DLS1";
@@ -260,6 +260,39 @@ void ByteReader::expectEnd()
 
 // ---- hydro rows -----------------------------------------------------------------------------
 
+namespace {
+
+void writeScattering(ByteWriter& w, const ScatteringSet& s)
+{
+    w.u64(s.waves.size());
+    for (const IncidentWave& x : s.waves) {
+        w.f64(x.direction);
+        w.f64(x.omega);
+    }
+    w.matrix(s.potential);
+    w.matrix(s.fieldPotential);
+}
+
+ScatteringSet readScattering(ByteReader& r, const std::string& what)
+{
+    ScatteringSet s;
+    s.waves.resize(static_cast<std::size_t>(r.count(16)));
+    for (IncidentWave& x : s.waves) {
+        x.direction = r.f64();
+        x.omega = r.f64();
+    }
+    s.potential = r.complexMatrix();
+    s.fieldPotential = r.complexMatrix();
+    const auto nw = static_cast<Eigen::Index>(s.waves.size());
+    if (s.potential.cols() != nw || s.fieldPotential.cols() != nw)
+        throw InputError("the cache entry " + what + " is damaged",
+                         std::to_string(s.potential.cols()) + " scattering columns",
+                         std::to_string(nw) + " waves", "run 'davit-cli db clear'");
+    return s;
+}
+
+} // namespace
+
 Bytes encodeHydroFrequency(const HydroFrequencyResult& r)
 {
     ByteWriter w;
@@ -274,6 +307,7 @@ Bytes encodeHydroFrequency(const HydroFrequencyResult& r)
     w.matrix(r.radiatedElevation);
     w.matrix(r.diffractedElevation);
     w.f64(r.reciprocalCondition);
+    writeScattering(w, r.scattering);
     return w.take();
 }
 
@@ -293,6 +327,8 @@ HydroFrequencyResult decodeHydroFrequency(const Bytes& bytes, const std::string&
     f.diffractedElevation = r.complexMatrix();
     if (version >= 2)
         f.reciprocalCondition = r.f64();
+    if (version >= 3)
+        f.scattering = readScattering(r, what);
     r.expectEnd();
     return f;
 }
@@ -332,6 +368,7 @@ Bytes encodeHydroRunData(const HydroDatabase& db)
     for (const double v : {t.rankine, t.limits, t.waveAssembly, t.factorisation, t.solves, t.total})
         w.f64(v);
     w.u32(static_cast<std::uint32_t>(t.nFrequencies));
+    writeScattering(w, db.scatteringZero);
     return w.take();
 }
 
@@ -381,6 +418,9 @@ void decodeHydroRunData(const Bytes& bytes, const std::string& what, HydroDataba
             *v = r.f64();
         t.nFrequencies = static_cast<int>(r.u32());
     }
+    db.scatteringZero = ScatteringSet{};
+    if (version >= 3)
+        db.scatteringZero = readScattering(r, what);
     r.expectEnd();
 }
 

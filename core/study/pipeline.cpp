@@ -36,8 +36,8 @@ double secondsSince(Clock::time_point t0)
 /// Revision of the panel method's numerics within a release: bump it whenever a change moves
 /// any computed coefficient (quadrature rules, tolerances, formulation), so that caches
 /// written by the earlier code are not reused. 2: 2 × 2 Gauss points for far panels with
-/// 0.25 < K·radius <= 1 (were 3 × 3).
-constexpr int kPanelMethodRevision = 2;
+/// 0.25 < K·radius <= 1 (were 3 × 3). 3: rows hold the encounter-frequency scattering sets.
+constexpr int kPanelMethodRevision = 3;
 
 /// Solver identity for cache keys: a change of the panel method must change this string.
 std::string solverVersion()
@@ -184,6 +184,8 @@ HydroOptions StudySetup::hydroOptions(bool withFieldPoint, bool pair) const
     o.gapDamping = pair ? study.hydro.gapDamping : 0.0;
     if (withFieldPoint)
         o.fieldPoints = {surfacePointBelowP};
+    if (scattering)
+        useScatteringPlan(o, scattering);
     return o;
 }
 
@@ -246,6 +248,9 @@ StudySetup prepareStudy(const Study& study)
     }
     s.surfacePointBelowP = Eigen::Vector3d(below.x(), below.y(), 0.0);
     s.hydroOmegas = hydroFrequencyGrid(study);
+    s.scattering = std::make_shared<const ScatteringPlan>(
+        planScattering(s.hydroOmegas, study.headings, study.omegas,
+                       *std::max_element(study.speeds.begin(), study.speeds.end()), study.g));
     // Overlap and gap checks of the solver (names both bodies on overlap).
     std::vector<bem::PlacedHull> placed;
     for (const HydroBody& b : s.pairBodies()) {
@@ -265,12 +270,30 @@ StudySetup prepareStudy(const Study& study)
 // ---------------------------------------------------------------------------------------------
 namespace {
 
+/// `have` holds every wave of `need` (a stored row solved for a wider plan serves a narrower one).
+bool holdsWaves(const ScatteringSet& have, const std::vector<IncidentWave>& need)
+{
+    return std::all_of(need.begin(), need.end(),
+                       [&](const IncidentWave& w) { return have.find(w) >= 0; });
+}
+
+/// The stored waves followed by the needed ones they lack.
+std::vector<IncidentWave> unionWaves(std::vector<IncidentWave> stored,
+                                     const std::vector<IncidentWave>& need)
+{
+    for (const IncidentWave& w : need)
+        if (std::find(stored.begin(), stored.end(), w) == stored.end())
+            stored.push_back(w);
+    return stored;
+}
+
 /// Solves one configuration, reusing every stored frequency of the same content key and
 /// storing each new frequency as soon as it is solved (a crash loses at most the frequency
 /// under way).
 HydroDatabase solveConfiguration(const std::string& label, const std::vector<HydroBody>& bodies,
-                                 const HydroOptions& options, store::Cache* cache,
-                                 Feedback& feedback, HydroProvenance& prov, int& solverCalls)
+                                 const HydroOptions& options, const ScatteringPlan* plan,
+                                 store::Cache* cache, Feedback& feedback, HydroProvenance& prov,
+                                 int& solverCalls)
 {
     const auto t0 = Clock::now();
     prov.configuration = label;
@@ -284,23 +307,44 @@ HydroDatabase solveConfiguration(const std::string& label, const std::vector<Hyd
         stored = cache->loadHydroDatabase(prov.key);
         have = cache->loadHydroFrequencies(prov.key, options.omegas, 1e-9, false);
     }
+    // A stored row serves when it holds every scattering wave the plan asks of it (the row's
+    // ω and its waves are the row; the content key covers everything else); otherwise it is
+    // solved again for its stored waves and the new ones.
     std::vector<double> missing;
+    std::vector<std::pair<double, std::vector<IncidentWave>>> rowWaves;
     for (double w : options.omegas) {
-        const bool found =
-            std::any_of(have.begin(), have.end(), [&](const HydroFrequencyResult& f) {
-                return std::abs(f.omega - w) <= 1e-9;
-            });
-        if (!found)
-            missing.push_back(w);
+        const std::vector<IncidentWave> need = plan ? plan->at(w) : std::vector<IncidentWave>();
+        const auto it = std::find_if(have.begin(), have.end(), [&](const HydroFrequencyResult& f) {
+            return std::abs(f.omega - w) <= 1e-9;
+        });
+        if (it != have.end() && holdsWaves(it->scattering, need))
+            continue;
+        missing.push_back(w);
+        rowWaves.emplace_back(w, it != have.end() ? unionWaves(it->scattering.waves, need) : need);
+        if (it != have.end())
+            have.erase(it);
     }
+    const std::vector<IncidentWave> needZero = plan ? plan->zero : std::vector<IncidentWave>();
+    const bool zeroOk = stored && holdsWaves(stored->scatteringZero, needZero);
     HydroDatabase db;
-    if (!missing.empty() || !stored) {
+    if (!missing.empty() || !zeroOk) {
         HydroOptions o = options;
         o.omegas = missing;
-        // Nothing missing but no run data (an interrupted first run): solve one frequency to
-        // get the run-level data (limits, checks) back.
-        if (o.omegas.empty())
+        // Nothing missing but no usable run data (an interrupted first run, or K = 0 waves
+        // missing): solve one frequency to get the run-level data (limits, checks) back.
+        if (o.omegas.empty()) {
             o.omegas = {options.omegas.front()};
+            rowWaves.emplace_back(o.omegas.front(),
+                                  plan ? plan->at(o.omegas.front()) : std::vector<IncidentWave>());
+        }
+        o.scatteringWaves = [&rowWaves](double w) {
+            for (const auto& [omega, waves] : rowWaves)
+                if (std::abs(omega - w) <= 1e-9)
+                    return waves;
+            return std::vector<IncidentWave>();
+        };
+        o.scatteringWavesZero =
+            stored ? unionWaves(stored->scatteringZero.waves, needZero) : needZero;
         feedback.stage(label + ": solving " + std::to_string(o.omegas.size()) + " frequencies");
         if (cache)
             o.onFrequency = [&](const HydroFrequencyResult& f) {
@@ -455,7 +499,8 @@ Vector6cd block(const Eigen::VectorXcd& xi, int body)
 /// Version of the recipes below and of the code behind motions, statistics and grids: bump it
 /// when solveCells / the motion model / the statistics compute differently for the same inputs
 /// (a cached result of the old code would otherwise be reused).
-constexpr int kResultRecipeVersion = 2; // 2: roll damping per frequency; alone = lines kept
+constexpr int kResultRecipeVersion = 3; // 2: roll damping per frequency; alone = lines kept;
+                                        // 3: encounter-frequency scattering (issue 16)
 
 /// Key of the motions of one configuration: its panel solution, what the equations of motion
 /// are made of (mass, restoring, external and coupling matrices; the vessel definitions for
@@ -716,20 +761,21 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
     r.provenance.resize(3);
     {
         SubFeedback fb(feedback, 0.0, p1);
-        r.pair = solveConfiguration("pair", r.setup.pairBodies(), r.setup.hydroOptions(true, true),
-                                    c, fb, r.provenance[0], r.solverCalls);
+        r.pair =
+            solveConfiguration("pair", r.setup.pairBodies(), r.setup.hydroOptions(true, true),
+                               r.setup.scattering.get(), c, fb, r.provenance[0], r.solverCalls);
     }
     {
         SubFeedback fb(feedback, p1, p2);
         r.shipAlone =
-            solveConfiguration("ship alone", r.setup.shipBodies(), r.setup.hydroOptions(true), c,
-                               fb, r.provenance[1], r.solverCalls);
+            solveConfiguration("ship alone", r.setup.shipBodies(), r.setup.hydroOptions(true),
+                               r.setup.scattering.get(), c, fb, r.provenance[1], r.solverCalls);
     }
     {
         SubFeedback fb(feedback, p2, 0.8);
         r.boatAlone =
-            solveConfiguration("boat alone", r.setup.boatBodies(), r.setup.hydroOptions(false), c,
-                               fb, r.provenance[2], r.solverCalls);
+            solveConfiguration("boat alone", r.setup.boatBodies(), r.setup.hydroOptions(false),
+                               r.setup.scattering.get(), c, fb, r.provenance[2], r.solverCalls);
     }
     r.secondsHydro = secondsSince(t0);
     for (const HydroDatabase* db : {&r.pair, &r.shipAlone, &r.boatAlone})
@@ -794,6 +840,16 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
             setup.hydroOmegas.push_back(r);
     }
     std::sort(setup.hydroOmegas.begin(), setup.hydroOmegas.end());
+    // The reference design's RadDifPair: scattering for every speed 0..max, direction and wave
+    // frequency of the ranges at every encounter frequency.
+    std::vector<double> waveOmegas;
+    for (double w = ranges.omegaMin; w <= ranges.omegaMax + 1e-9; w += ranges.omegaStep)
+        waveOmegas.push_back(std::round(w * 1e9) / 1e9);
+    // Coverage 0.1 rad/s: a study whose encounter-frequency grid is a subset of the database's
+    // with steps up to 0.1 rad/s (the default) finds every wave it needs in the stored rows.
+    setup.scattering = std::make_shared<const ScatteringPlan>(
+        planScattering(setup.hydroOmegas, s.headings, waveOmegas, knotsToMs(ranges.speedMaxKn), s.g,
+                       std::max(0.1, ranges.omegaEStep)));
     store::Cache cache = store::Cache::open(options.cachePath);
     DatabaseReport rep;
     rep.omegas = setup.hydroOmegas;
@@ -806,18 +862,18 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     const double p1 = wPair / total, p2 = p1 + wShip / total;
     {
         SubFeedback fb(feedback, 0.0, p1);
-        solveConfiguration("pair", setup.pairBodies(), setup.hydroOptions(true, true), &cache, fb,
-                           rep.provenance[0], rep.solverCalls);
+        solveConfiguration("pair", setup.pairBodies(), setup.hydroOptions(true, true),
+                           setup.scattering.get(), &cache, fb, rep.provenance[0], rep.solverCalls);
     }
     {
         SubFeedback fb(feedback, p1, p2);
-        solveConfiguration("ship alone", setup.shipBodies(), setup.hydroOptions(true), &cache, fb,
-                           rep.provenance[1], rep.solverCalls);
+        solveConfiguration("ship alone", setup.shipBodies(), setup.hydroOptions(true),
+                           setup.scattering.get(), &cache, fb, rep.provenance[1], rep.solverCalls);
     }
     {
         SubFeedback fb(feedback, p2, 1.0);
-        solveConfiguration("boat alone", setup.boatBodies(), setup.hydroOptions(false), &cache, fb,
-                           rep.provenance[2], rep.solverCalls);
+        solveConfiguration("boat alone", setup.boatBodies(), setup.hydroOptions(false),
+                           setup.scattering.get(), &cache, fb, rep.provenance[2], rep.solverCalls);
     }
     rep.seconds = secondsSince(t0);
     return rep;

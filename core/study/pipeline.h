@@ -27,6 +27,7 @@
 #include "hydro/bem/solver.h"
 #include "hydro/hydro_result.h"
 #include "mesh/panel_mesh.h"
+#include "motion/forward_speed.h"
 #include "motion/motion_system.h"
 #include "motion/vessel.h"
 #include "motion/vessel_hydro.h"
@@ -39,6 +40,7 @@
 #include <Eigen/Core>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,10 @@ struct StudySetup {
     /// waterplane covers that point (a warning says so).
     Eigen::Vector3d surfacePointBelowP = Eigen::Vector3d::Zero();
     std::vector<double> hydroOmegas; ///< panel-method frequencies, rad/s
+    /// The encounter-frequency scattering every configuration solves (forward_speed.h): the
+    /// incident waves (headings x wave frequencies) each panel-method frequency scatters so that
+    /// every speed 0..max of the study finds its ω_e bracketed.
+    std::shared_ptr<const ScatteringPlan> scattering;
     std::vector<std::string> warnings;
 
     /// The solver bodies of a configuration: {ship, boat} (pair), {ship} or {boat}.

@@ -344,8 +344,52 @@ template <typename M> void resizeHuge(M& m, Eigen::Index rows, Eigen::Index cols
 /// Hull-only real systems of the limits ω -> 0 (G = 1/r + 1/r₁) and ω -> ∞ (G = 1/r − 1/r₁).
 struct LimitSystems {
     std::vector<Eigen::MatrixXd> lt0, ltInf; ///< transposed system per character
-    Eigen::MatrixXd b0, bInf;                ///< S·σ_c, nRepHull x (G * 6N)
+    Eigen::MatrixXd bInf;                    ///< S·σ_c, nRepHull x (G * 6N)
+    /// ω -> 0: radiation (6N columns) then the K = 0 scattering waves (real and imaginary
+    /// parts of σ_D as separate real columns: the K = 0 system is real), per character.
+    Eigen::MatrixXd b0;
+    int nZeroWaves = 0;
+    int cols0() const { return static_cast<int>(b0.cols()); }
 };
+
+/// Unit incident wave (direction mu, own frequency w0, deep water k0 = w0²/g) on the hull
+/// panels: the panel-mean potential ∫φ_I dS / A (Froude–Krylov) and the diffraction normal
+/// velocity σ_D = −∂φ_I/∂n (exact for the plane wave on a flat panel: ∂φ_I/∂n = (∇ log φ_I · n)
+/// times the mean), φ_I = (i g/ω₀) e^{k₀z} e^{−ik₀(x cos μ + y sin μ)}.
+void incidentOnPanels(const Problem& pb, double g, double mu, double w0,
+                      Eigen::Ref<Eigen::VectorXcd> phiMean, Eigen::Ref<Eigen::VectorXcd> sigma)
+{
+    const cd I(0.0, 1.0);
+    const double k0 = w0 * w0 / g;
+    const double cm = std::cos(mu), sm = std::sin(mu);
+    for (int p = 0; p < pb.nHull; ++p) {
+        const auto& sp = pb.panels[static_cast<std::size_t>(p)];
+        const Eigen::Vector3d& nn = sp.geometry.normal;
+        const cd dir = -I * k0 * cm * nn.x() - I * k0 * sm * nn.y() + k0 * nn.z();
+        cd sumPhi = 0.0;
+        for (const QuadPoint& q : pb.quadrature[static_cast<std::size_t>(p)])
+            sumPhi += q.w * I * (g / w0) * std::exp(k0 * q.x.z()) *
+                      std::exp(-I * k0 * (q.x.x() * cm + q.x.y() * sm));
+        phiMean(p) = sumPhi / sp.geometry.area;
+        sigma(p) = -dir * phiMean(p);
+    }
+}
+
+/// σ_D columns of encounter-frequency scattering waves (HydroOptions::scatteringWaves).
+Eigen::MatrixXcd scatteringSigma(const Problem& pb, double g, const std::vector<IncidentWave>& w)
+{
+    Eigen::MatrixXcd sigma(pb.nHull, static_cast<Eigen::Index>(w.size()));
+    Eigen::VectorXcd mean(pb.nHull);
+    for (std::size_t k = 0; k < w.size(); ++k) {
+        DAVIT_REQUIRE(std::isfinite(w[k].direction) && std::isfinite(w[k].omega) &&
+                          w[k].omega > 0.0,
+                      "scattering wave needs a finite direction and a wave frequency > 0",
+                      fmt(w[k].omega) + " rad/s", "> 0");
+        incidentOnPanels(pb, g, w[k].direction, w[k].omega, mean,
+                         sigma.col(static_cast<Eigen::Index>(k)));
+    }
+    return sigma;
+}
 
 Eigen::MatrixXd radiationSigma(const Problem& pb)
 {
@@ -357,18 +401,23 @@ Eigen::MatrixXd radiationSigma(const Problem& pb)
     return s;
 }
 
-void assembleRankine(const Problem& pb, bool limits, RankineStore& rs, LimitSystems& ls,
-                     Feedback& fb, double p0, double p1)
+void assembleRankine(const Problem& pb, bool limits, const Eigen::MatrixXd& zeroSigma,
+                     RankineStore& rs, LimitSystems& ls, Feedback& fb, double p0, double p1)
 {
     const int n = pb.n(), nR = pb.nRep(), nRH = pb.nRepHull, G = pb.G(), nH = pb.nHull;
     resizeHuge(rs.S, nR, n);
     resizeHuge(rs.D, nR, n);
-    Eigen::MatrixXd sigP;
+    Eigen::MatrixXd sigP, sigP0;
     if (limits) {
         ls.lt0.assign(static_cast<std::size_t>(G), Eigen::MatrixXd::Zero(nRH, nRH));
         ls.ltInf.assign(static_cast<std::size_t>(G), Eigen::MatrixXd::Zero(nRH, nRH));
-        sigP = projectOnCharacters(pb, radiationSigma(pb));
-        ls.b0.resize(nRH, sigP.cols());
+        const Eigen::MatrixXd rad = radiationSigma(pb);
+        sigP = projectOnCharacters(pb, rad);
+        Eigen::MatrixXd both(nH, rad.cols() + zeroSigma.cols());
+        both << rad, zeroSigma;
+        sigP0 = projectOnCharacters(pb, both);
+        ls.nZeroWaves = static_cast<int>(zeroSigma.cols()) / 2;
+        ls.b0.resize(nRH, sigP0.cols());
         ls.bInf.resize(nRH, sigP.cols());
     }
     for (int r0 = 0; r0 < nR; r0 += kBlockRows) {
@@ -416,7 +465,7 @@ void assembleRankine(const Problem& pb, bool limits, RankineStore& rs, LimitSyst
             });
         errors.rethrow("Rankine influence assembly");
         if (nbH > 0) {
-            ls.b0.middleRows(r0, nbH).noalias() = s0 * sigP;
+            ls.b0.middleRows(r0, nbH).noalias() = s0 * sigP0;
             ls.bInf.middleRows(r0, nbH).noalias() = sInf * sigP;
         }
         fb.progress(p0 + (p1 - p0) * double(r0 + nb) / double(nR));
@@ -442,10 +491,12 @@ integrateOverHulls(const Problem& pb, const Matrix& phi)
     return f;
 }
 
-Eigen::MatrixXd solveLimit(const Problem& pb, LimitSystems& ls, std::vector<Eigen::MatrixXd>& lt,
-                           const Eigen::MatrixXd& b, double rho)
+/// Hull potentials (nHull x cols) of a real limit system for every right-hand side of b
+/// (G character blocks of b.cols() / G columns each); consumes the systems.
+Eigen::MatrixXd solveLimit(const Problem& pb, std::vector<Eigen::MatrixXd>& lt,
+                           const Eigen::MatrixXd& b)
 {
-    const int G = pb.G(), m = pb.nModes();
+    const int G = pb.G(), m = static_cast<int>(b.cols()) / G;
     std::vector<Eigen::MatrixXd> x(static_cast<std::size_t>(G));
     for (int c = 0; c < G; ++c) {
         bem::DenseLu<double> lu;
@@ -453,9 +504,10 @@ Eigen::MatrixXd solveLimit(const Problem& pb, LimitSystems& ls, std::vector<Eige
         x[static_cast<std::size_t>(c)] = -b.middleCols(c * m, m);
         lu.solve(x[static_cast<std::size_t>(c)]);
     }
-    (void)ls;
     const Eigen::MatrixXd phi = reconstruct(pb, x, pb.nRepHull);
-    return -rho * integrateOverHulls(pb, phi.topRows(pb.nHull));
+    if (!phi.allFinite())
+        throw NumericalError("the limit solution holds NaN or Inf");
+    return phi.topRows(pb.nHull);
 }
 
 struct FieldPoints {
@@ -509,6 +561,49 @@ FieldPoints prepareFieldPoints(const Problem& pb, const std::vector<Eigen::Vecto
         });
     errors.rethrow("field-point influence");
     return fp;
+}
+
+/// σ_D of the K = 0 scattering waves as real columns: Re σ, Im σ of each wave in turn (the
+/// K = 0 system is real, so the two parts are solved separately and recombined).
+Eigen::MatrixXd zeroScatteringSigma(const Problem& pb, const HydroOptions& opt)
+{
+    const Eigen::MatrixXcd sc = scatteringSigma(pb, opt.g, opt.scatteringWavesZero);
+    Eigen::MatrixXd out(pb.nHull, 2 * sc.cols());
+    for (Eigen::Index k = 0; k < sc.cols(); ++k) {
+        out.col(2 * k) = sc.col(k).real();
+        out.col(2 * k + 1) = sc.col(k).imag();
+    }
+    return out;
+}
+
+/// The ω -> 0 problem (G = 1/r + 1/r₁, the free surface a rigid wall ∂φ/∂z = 0): A(0) and the
+/// K = 0 scattering of HydroOptions::scatteringWavesZero, potentials at the field points by
+/// 4πφ(x) = Σ_hull (D φ_j − S σ_j) with the Rankine integrals of `fp` (the gap lid has no
+/// effect at K = 0: its condition is ∂φ/∂z = K(1 − iε)φ = 0 too).
+void solveZeroFrequency(const Problem& pb, LimitSystems& ls, const FieldPoints& fp,
+                        const HydroOptions& opt, HydroDatabase& db)
+{
+    const int nM = pb.nModes(), nH = pb.nHull;
+    const Eigen::MatrixXd phi = solveLimit(pb, ls.lt0, ls.b0); // nH x (nM + 2 nW)
+    const Eigen::MatrixXd f = integrateOverHulls(pb, phi);
+    db.addedMassZero = -opt.rho * f.leftCols(nM);
+    const int nW = ls.nZeroWaves;
+    ScatteringSet& z = db.scatteringZero;
+    z.waves = opt.scatteringWavesZero;
+    z.potential.resize(nM, nW);
+    for (int k = 0; k < nW; ++k)
+        z.potential.col(k) = f.col(nM + 2 * k).cast<cd>() + cd(0.0, 1.0) * f.col(nM + 2 * k + 1);
+    const int nP = static_cast<int>(fp.x.size());
+    z.fieldPotential.resize(nP, nW);
+    if (nP > 0 && nW > 0) {
+        const Eigen::MatrixXd sigma = zeroScatteringSigma(pb, opt);
+        const Eigen::MatrixXd pf =
+            (fp.rd * phi.rightCols(2 * nW) - fp.rs.leftCols(nH) * sigma) / (4.0 * kPi);
+        for (int k = 0; k < nW; ++k)
+            z.fieldPotential.col(k) = pf.col(2 * k).cast<cd>() + cd(0.0, 1.0) * pf.col(2 * k + 1);
+    }
+    if (!z.potential.allFinite() || !z.fieldPotential.allFinite())
+        throw NumericalError("the K = 0 scattering holds NaN or Inf");
 }
 
 struct Accumulated {
@@ -630,6 +725,45 @@ void blockTimesSigma(const RowMatrixXcd& sBlk, int row0, int rows, int nH,
            &b(r0 + row0, 0), &ldc, 1, 1);
 }
 
+/// Where the scattering waves of one frequency are in the solution: a wave equal to a
+/// zero-speed heading at this ω uses that diffraction column, the others get extra columns
+/// m0, m0 + 1, ... (in the order of `extra`).
+struct ScatteringColumns {
+    std::vector<IncidentWave> waves; ///< as requested
+    std::vector<int> column;         ///< per wave: column in the solution
+    std::vector<IncidentWave> extra; ///< waves of the extra columns
+};
+
+ScatteringColumns scatteringColumns(const HydroOptions& opt, double omega, int nM)
+{
+    ScatteringColumns sc;
+    if (opt.scatteringWaves)
+        sc.waves = opt.scatteringWaves(omega);
+    const int nHd = static_cast<int>(opt.headings.size());
+    for (const IncidentWave& w : sc.waves) {
+        int col = -1;
+        if (w.omega == omega)
+            for (int h = 0; h < nHd && col < 0; ++h)
+                if (opt.headings[static_cast<std::size_t>(h)] == w.direction)
+                    col = nM + h;
+        if (col < 0) {
+            col = nM + nHd + static_cast<int>(sc.extra.size());
+            sc.extra.push_back(w);
+        }
+        sc.column.push_back(col);
+    }
+    return sc;
+}
+
+/// The scattering columns of a solution-derived matrix (rows kept), in the order of the waves.
+Eigen::MatrixXcd scatteringColumnsOf(const ScatteringColumns& sc, const Eigen::MatrixXcd& all)
+{
+    Eigen::MatrixXcd out(all.rows(), static_cast<Eigen::Index>(sc.waves.size()));
+    for (std::size_t k = 0; k < sc.waves.size(); ++k)
+        out.col(static_cast<Eigen::Index>(k)) = all.col(sc.column[k]);
+    return out;
+}
+
 void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints& fp,
                     const HydroOptions& opt, double omega, HydroFrequencyResult& out,
                     HydroTimings& tm, Accumulated& acc, Feedback& fb, double p0, double p1,
@@ -638,7 +772,7 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     const double K = omega * omega / opt.g;
     const int n = pb.n(), nR = pb.nRep(), nRH = pb.nRepHull, G = pb.G(), nH = pb.nHull;
     const int nM = pb.nModes(), nHd = static_cast<int>(opt.headings.size());
-    const int m = nM + nHd;
+    const int m0 = nM + nHd; // radiation and zero-speed diffraction columns
     const cd I(0.0, 1.0);
     // Gap lid (Problem::nGap > 0): ∂φ/∂z = K(1 − iε)φ there while G keeps ∂G/∂z = KG, so the
     // free-surface integral of Green's identity leaves −iεK ∫_gap G φ dS on the right-hand
@@ -647,28 +781,19 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     const cd gapFactor(0.0, -pb.gapEps * K);
     double t = now();
 
-    // Normal velocities: radiation (per unit velocity) and diffraction σ_D = −∂φ_I/∂n averaged
-    // over each panel; φ_I = (i g/ω) e^{Kz} e^{−iK(x cos μ + y sin μ)}.
+    // Normal velocities: radiation (per unit velocity), diffraction σ_D = −∂φ_I/∂n averaged
+    // over each panel (φ_I = (i g/ω) e^{Kz} e^{−iK(x cos μ + y sin μ)}), then the scattering
+    // waves of other wave numbers that are not one of those headings (columns m0 .. m).
+    const ScatteringColumns sc = scatteringColumns(opt, omega, nM);
+    const int m = m0 + static_cast<int>(sc.extra.size());
     Eigen::MatrixXcd sigma = Eigen::MatrixXcd::Zero(nH, m);
     sigma.leftCols(nM) = radiationSigma(pb).cast<cd>();
     Eigen::MatrixXcd phiIncMean(nH, nHd); // ∫ φ_I dS / A, for Froude-Krylov
-    for (int h = 0; h < nHd; ++h) {
-        const double cm = std::cos(opt.headings[static_cast<std::size_t>(h)]);
-        const double sm = std::sin(opt.headings[static_cast<std::size_t>(h)]);
-        for (int p = 0; p < nH; ++p) {
-            const auto& sp = pb.panels[static_cast<std::size_t>(p)];
-            const Eigen::Vector3d& nn = sp.geometry.normal;
-            const cd dir = -I * K * cm * nn.x() - I * K * sm * nn.y() + K * nn.z();
-            cd sumPhi = 0.0;
-            for (const QuadPoint& q : pb.quadrature[static_cast<std::size_t>(p)]) {
-                const cd phiI = I * (opt.g / omega) * std::exp(K * q.x.z()) *
-                                std::exp(-I * K * (q.x.x() * cm + q.x.y() * sm));
-                sumPhi += q.w * phiI;
-            }
-            phiIncMean(p, h) = sumPhi / sp.geometry.area;
-            sigma(p, nM + h) = -dir * phiIncMean(p, h);
-        }
-    }
+    for (int h = 0; h < nHd; ++h)
+        incidentOnPanels(pb, opt.g, opt.headings[static_cast<std::size_t>(h)], omega,
+                         phiIncMean.col(h), sigma.col(nM + h));
+    if (!sc.extra.empty())
+        sigma.rightCols(m - m0) = scatteringSigma(pb, opt.g, sc.extra);
     const Eigen::MatrixXcd sigP = projectOnCharacters(pb, sigma);
 
     // Systems per character, stored transposed (row i of the system = column i).
@@ -836,12 +961,14 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     const Eigen::MatrixXcd f = integrateOverHulls(pb, phiHull);
     out.addedMass = -opt.rho * f.leftCols(nM).real();
     out.damping = opt.rho * omega * f.leftCols(nM).imag();
-    out.diffraction = I * omega * opt.rho * f.rightCols(nHd);
+    out.diffraction = I * omega * opt.rho * f.middleCols(nM, nHd);
+    out.scattering.waves = sc.waves;
+    out.scattering.potential = scatteringColumnsOf(sc, f);
     out.froudeKrylov = I * omega * opt.rho * integrateOverHulls(pb, phiIncMean);
     // Haskind: F_D,i = −iωρ ∫ φ_i ∂φ_I/∂n dS = iωρ ∫ φ_i σ_D dS.
     Eigen::MatrixXcd haskind = Eigen::MatrixXcd::Zero(nM, nHd);
     for (int p = 0; p < nH; ++p)
-        haskind += (phiHull.row(p).leftCols(nM).transpose() * sigma.row(p).rightCols(nHd)) *
+        haskind += (phiHull.row(p).leftCols(nM).transpose() * sigma.row(p).segment(nM, nHd)) *
                    pb.panels[static_cast<std::size_t>(p)].geometry.area;
     haskind *= I * omega * opt.rho;
 
@@ -884,12 +1011,16 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                     phiF.row(i) *= cd(1.0, -pb.gapEps);
         }
         out.radiatedElevation = (omega * omega / opt.g) * phiF.leftCols(nM);
-        out.diffractedElevation = (-I * omega / opt.g) * phiF.rightCols(nHd);
+        out.diffractedElevation = (-I * omega / opt.g) * phiF.middleCols(nM, nHd);
+        out.scattering.fieldPotential = scatteringColumnsOf(sc, phiF);
     } else {
         out.radiatedElevation.resize(0, nM);
         out.diffractedElevation.resize(0, nHd);
+        out.scattering.fieldPotential.resize(0, static_cast<Eigen::Index>(sc.waves.size()));
     }
-    velocityPoints(pb, opt, omega, phi, sigma, out);
+    velocityPoints(pb, opt, omega, phi.leftCols(m0), sigma.leftCols(m0), out);
+    if (!out.scattering.potential.allFinite())
+        throw NumericalError("scattering at ω_e = " + fmt(omega) + " rad/s holds NaN or Inf");
     if (!out.addedMass.allFinite() || !out.damping.allFinite() || !out.diffraction.allFinite())
         throw NumericalError("forces hold NaN or Inf at ω = " + fmt(omega) + " rad/s");
 
@@ -1053,18 +1184,27 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
     double t = now();
     RankineStore rs;
     LimitSystems ls;
-    assembleRankine(pb, options.computeLimits, rs, ls, feedback, 0.0, pRankine);
+    DAVIT_REQUIRE(options.computeLimits || options.scatteringWavesZero.empty(),
+                  "K = 0 scattering needs the ω -> 0 limit", {}, {},
+                  "set computeLimits or give no scatteringWavesZero");
+    assembleRankine(pb, options.computeLimits,
+                    options.computeLimits ? zeroScatteringSigma(pb, options) : Eigen::MatrixXd(),
+                    rs, ls, feedback, 0.0, pRankine);
     const FieldPoints fp = prepareFieldPoints(pb, options.fieldPoints);
     db.timings.rankine = now() - t;
     if (options.computeLimits) {
         t = now();
         try {
-            db.addedMassZero = solveLimit(pb, ls, ls.lt0, ls.b0, options.rho);
-            db.addedMassInfinity = solveLimit(pb, ls, ls.ltInf, ls.bInf, options.rho);
+            solveZeroFrequency(pb, ls, fp, options, db);
+            db.addedMassInfinity =
+                -options.rho * integrateOverHulls(pb, solveLimit(pb, ls.ltInf, ls.bInf));
         } catch (const NumericalError& e) {
             warnings.push_back(std::string("added-mass limits not computed: ") + e.what());
             db.addedMassZero.resize(0, 0);
             db.addedMassInfinity.resize(0, 0);
+            db.scatteringZero = ScatteringSet{};
+            if (!options.scatteringWavesZero.empty())
+                throw;
         }
         ls = LimitSystems{};
         db.timings.limits = now() - t;
@@ -1089,6 +1229,14 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
             fillNaN(r, pb.nModes(), static_cast<int>(options.headings.size()),
                     static_cast<int>(options.fieldPoints.size()),
                     static_cast<int>(options.velocityPoints.size()), e.what());
+            if (options.scatteringWaves) {
+                r.scattering.waves = options.scatteringWaves(w);
+                const auto nw = static_cast<Eigen::Index>(r.scattering.waves.size());
+                r.scattering.potential =
+                    Eigen::MatrixXcd::Constant(pb.nModes(), nw, cd(kNaN, kNaN));
+                r.scattering.fieldPotential = Eigen::MatrixXcd::Constant(
+                    static_cast<Eigen::Index>(options.fieldPoints.size()), nw, cd(kNaN, kNaN));
+            }
             failures.push_back("ω = " + fmt(w) + " rad/s: " + e.what());
             acc.haskindDiff.emplace_back();
         }

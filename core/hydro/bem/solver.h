@@ -40,6 +40,16 @@ struct HydroOptions {
     /// Points in the fluid (study frame, z <= 0, also below the surface) where the potential
     /// and the fluid velocity ∇φ are returned (HydroFrequencyResult::*Potential, *Velocity).
     std::vector<Eigen::Vector3d> velocityPoints;
+    /// Encounter-frequency scattering (forward speed, hydro_result.h ScatteringSet): the
+    /// incident waves (direction, own wave frequency ω₀) to scatter with the free-surface
+    /// condition of each solved frequency ω (= the encounter frequency ω_e), as extra
+    /// right-hand sides of that frequency's factorisation. Called once per frequency with ω;
+    /// empty function or empty list: none. A wave equal to (headings[h], ω) reuses the
+    /// zero-speed diffraction column h (bit-identical).
+    std::function<std::vector<IncidentWave>(double omega)> scatteringWaves;
+    /// The same at encounter frequency 0 (rigid free surface, G = 1/r + 1/r₁), solved with the
+    /// ω -> 0 limit's factorisation (requires computeLimits): HydroDatabase::scatteringZero.
+    std::vector<IncidentWave> scatteringWavesZero;
     /// Gap damping lid (Chen 2005, "damping lid"): on a strip of the calm free surface
     /// between each pair of hulls (bem::gapLidPanels of placement.h) the free-surface
     /// condition becomes ∂φ/∂z = K(1 − iε)φ instead of ∂φ/∂z = Kφ (e^{iωt}: ε > 0 makes waves
