@@ -9,6 +9,7 @@
 //    ω_e = 0;
 //  - the gap resonance of a side-by-side pair follows ω_e, not ω₀;
 //  - the radiation impedance against STF's table and its finite ω_e -> 0 limit.
+#include "base/error.h"
 #include "base/feedback.h"
 #include "base/units.h"
 #include "hydro/bem/kernels.h"
@@ -19,6 +20,7 @@
 #include "motion/coefficients.h"
 #include "motion/forward_speed.h"
 #include "motion/motion_system.h"
+#include "store/serialize.h"
 
 #include <Eigen/Dense>
 #include <QtTest>
@@ -214,9 +216,9 @@ private slots:
                 const double u = knotsToMs(kn);
                 MotionEquations eq = assembleMotions(sys, u, 0, 0.1);
                 const ExcitationCoefficients exc = interpolateExcitation(db, 0, 0.1);
-                const Eigen::VectorXcd f =
+                const Eigen::VectorXcd fOld =
                     exc.froudeKrylov + speedCorrectDiffraction(exc.diffraction, eq.omegaE, u);
-                const Eigen::VectorXcd xi = eq.dynamic.partialPivLu().solve(f);
+                const Eigen::VectorXcd xi = eq.dynamic.partialPivLu().solve(fOld);
                 qInfo("S175 %2.0f kn head seas, ω = 0.1, pitch/slope: %.4f now, %.4f with the "
                       "earlier diffraction speed term",
                       kn, std::abs(solveMotions(sys, u, 0, 0.1).xi(4)) / k, std::abs(xi(4)) / k);
@@ -449,6 +451,37 @@ private slots:
               wg, wgHeave, w0, weRoll, weHeave);
         QVERIFY(std::abs(weRoll - wg) <= 0.05 + 1e-9);
         QVERIFY(std::abs(weHeave - wgHeave) <= 0.05 + 1e-9);
+    }
+
+    void scatteringSetsRoundTripThroughTheCacheFormat()
+    {
+        // Rows (DHF1 v3) and run data (DHR1 v3) keep the scattering sets bit for bit.
+        HydroFrequencyResult r;
+        r.omega = 0.7;
+        r.addedMass = Eigen::MatrixXd::Identity(6, 6);
+        r.damping = Eigen::MatrixXd::Zero(6, 6);
+        r.froudeKrylov = r.diffraction = Eigen::MatrixXcd::Zero(6, 2);
+        r.scattering.waves = {{0.25, 0.8}, {kPi, 1.3}, {4.0, 0.2}};
+        r.scattering.potential = Eigen::MatrixXcd::Random(6, 3);
+        r.scattering.fieldPotential = Eigen::MatrixXcd::Random(2, 3);
+        const HydroFrequencyResult back =
+            store::decodeHydroFrequency(store::encodeHydroFrequency(r), "test row");
+        QVERIFY(back.scattering.waves == r.scattering.waves);
+        QVERIFY(back.scattering.potential == r.scattering.potential);
+        QVERIFY(back.scattering.fieldPotential == r.scattering.fieldPotential);
+        HydroDatabase db;
+        db.bodies.resize(1);
+        db.scatteringZero = r.scattering;
+        HydroDatabase dbBack;
+        store::decodeHydroRunData(store::encodeHydroRunData(db), "test run", dbBack);
+        QVERIFY(dbBack.scatteringZero.waves == r.scattering.waves);
+        QVERIFY(dbBack.scatteringZero.potential == r.scattering.potential);
+        // A damaged column count is refused, not read past.
+        store::Bytes bytes = store::encodeHydroFrequency(r);
+        // The potential's column count: the last two blocks are [rows, cols, 6 x 3 values] and
+        // [rows, cols, 2 x 3 values] (u32, u32, 16 bytes per value).
+        bytes[bytes.size() - (8 + 2 * 3 * 16) - 6 * 3 * 16 - 4] ^= 0x01; // 3 -> 2 columns
+        QVERIFY_THROWS_EXCEPTION(InputError, store::decodeHydroFrequency(bytes, "damaged"));
     }
 
     void longWaveLimitsOfThePair()

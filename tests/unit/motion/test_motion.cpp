@@ -270,8 +270,10 @@ private slots:
         const RadiationCoefficients at = interpolateRadiation(db, f[5].omega);
         QCOMPARE(at.damping(2, 2), f[5].damping(2, 2));
         QVERIFY(interpolateRadiation(db, 0.5 * f.front().omega).extrapolated);
+        // Below the first frequency B is quadratic in ω (coefficients.h: B = O(ω³) in 3D deep
+        // water; quadratic keeps B/ω -> 0 for the speed terms): a quarter at half ω₁.
         QCOMPARE(interpolateRadiation(db, 0.5 * f.front().omega).damping(2, 2),
-                 0.5 * f.front().damping(2, 2));
+                 0.25 * f.front().damping(2, 2));
         QVERIFY(interpolateRadiation(db, 2.0 * f.back().omega).extrapolated);
         // Excitation at a computed frequency is returned exactly.
         const ExcitationCoefficients e = interpolateExcitation(db, 0, f[7].omega);

@@ -400,11 +400,13 @@ private slots:
     }
     void formatVersion1StillReads()
     {
-        // A version-1 row is a version-2 row without the trailing reciprocal condition; a
-        // version-1 run blob lacks symmetry, nUnknowns and timings. Both must still decode.
+        // A version-1 row is a version-3 row without the trailing scattering set (24 bytes when
+        // empty: a u64 count and two 0 x 0 matrices) and reciprocal condition; a version-1
+        // run blob lacks symmetry, nUnknowns, timings and the K = 0 scattering set. Both must
+        // still decode.
         const auto run = storetest::syntheticRun(2, 3, 2);
         Bytes row = encodeHydroFrequency(storetest::syntheticFrequency(run, 0.4));
-        row.resize(row.size() - 8);
+        row.resize(row.size() - 24 - 8);
         row[4] = 1;
         row[5] = 0;
         const auto f = decodeHydroFrequency(row, "v1 row");
@@ -413,7 +415,7 @@ private slots:
         HydroDatabase withTail = run;
         withTail.symmetry = "abc";
         Bytes blob = encodeHydroRunData(withTail);
-        blob.resize(blob.size() - (8 + 3) - 4 - 6 * 8 - 4);
+        blob.resize(blob.size() - 24 - (8 + 3) - 4 - 6 * 8 - 4);
         blob[4] = 1;
         blob[5] = 0;
         HydroDatabase back;
