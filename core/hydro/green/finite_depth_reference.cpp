@@ -143,7 +143,10 @@ double principalValue(const Integrand& f, double k0, int kind, double scale)
         return sum;
     };
     s += pieces(g, 0.0, K);
-    s += green::integrateAdaptive(g, K, k0, tol, absP);
+    // Between the poles (k0 − K ≈ 2K e^{−2Kh}): skipped when narrower than 1e-9 k0, where its
+    // bounded integrand contributes < 1e-9 k0 |g| and Gauss nodes would round onto the poles.
+    if (k0 - K > 1e-9 * k0)
+        s += green::integrateAdaptive(g, K, k0, tol, absP);
     s += pieces(g, k0, L);
     auto tail = [&](double mu) { return f.finite(mu, kind) - f.deep(mu, kind); };
     for (int i = 0; i < 45; ++i)
