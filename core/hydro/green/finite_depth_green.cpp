@@ -4,6 +4,7 @@
 #include "hydro/green/bessel.h"
 #include "hydro/green/dispersion.h"
 #include "hydro/green/finite_depth_tables.h"
+#include "hydro/green/panel_rules.h"
 #include "hydro/green/quadrature.h"
 #include "hydro/green/wave_term.h"
 
@@ -349,6 +350,32 @@ FiniteDepthGreenValue FiniteDepthGreen::evaluate(const Eigen::Vector3d& x,
     out.gradField.z() = cd(reZ, imZ);
     out.dSourceZ = cd(reZeta, imZeta);
     return out;
+}
+
+} // namespace davit
+
+namespace davit {
+
+WavePanelIntegrals FiniteDepthGreen::panel(const Eigen::Vector3d& x, const Eigen::Vector3d* corners,
+                                           int n, const PanelGeometry& g,
+                                           const WavePanelOptions& opt) const
+{
+    Eigen::Vector3d p[4];
+    for (int k = 0; k < n; ++k) {
+        p[k] = corners[k] - g.normal.dot(corners[k] - g.centroid) * g.normal;
+        // The flat version of a warped waterline or floor panel may poke out of the water by
+        // round-off (as in deepWavePanel); W is defined for −h <= z <= 0 only.
+        p[k].z() = std::clamp(p[k].z(), -m_h, 0.0);
+    }
+    const double kOsc = m_K > 0.0 ? m_k0 : 0.0;
+    return green::integrateWavePanel(x, p, n, g, kOsc, opt,
+                                     [&](const Eigen::Vector3d& xi) { return evaluate(x, xi); });
+}
+
+WavePanelIntegrals FiniteDepthGreen::panel(const Eigen::Vector3d& x, const Eigen::Vector3d* corners,
+                                           int n, const PanelGeometry& g) const
+{
+    return panel(x, corners, n, g, WavePanelOptions{});
 }
 
 } // namespace davit

@@ -3,3 +3,6 @@
 file(GLOB _green_src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/hydro/green/*.cpp)
 davit_add_test(NAME test_green SOURCES test_green.cpp ${_green_src} LIBS davit_mesh LABELS unit)
 target_include_directories(test_green PRIVATE ${PROJECT_SOURCE_DIR}/core)
+davit_add_test(NAME test_finite_depth SOURCES test_finite_depth.cpp ${_green_src} LIBS davit_mesh
+               LABELS unit)
+target_include_directories(test_finite_depth PRIVATE ${PROJECT_SOURCE_DIR}/core)
