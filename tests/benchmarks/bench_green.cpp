@@ -1,8 +1,10 @@
 // Benchmarks of the Green-function kernels (core/hydro/green): ns per call of the wave term,
 // the wave Green function with gradient, Rankine panel integrals (near/exact and far/multipole)
-// and wave panel integrals (far centroid, near Gauss 3×3, singular lid self-panel).
+// and wave panel integrals (far centroid, near Gauss 3×3, singular lid self-panel); the
+// finite-depth Green function (value + gradient per region, table set-up per (K, h), panels).
 // Points are drawn from fixed pseudo-random sets so that branch prediction sees a realistic mix.
 #include "hydro/green/deep_green.h"
+#include "hydro/green/finite_depth_green.h"
 #include "hydro/green/rankine.h"
 #include "hydro/green/wave_term.h"
 
@@ -207,5 +209,96 @@ static void BM_deepWavePanelLidSelf(benchmark::State& st)
         benchmark::DoNotOptimize(deepWavePanel(g.centroid, q.data(), 4, g, 1.2));
 }
 BENCHMARK(BM_deepWavePanelLidSelf);
+
+// ------------------------------------------------------------------ finite depth
+// h = 20 m; the argument is 10·Kh (Kh = 0.5, 2, 5: typical of a ship in 20–100 m of water).
+namespace {
+constexpr double kDepth = 20.0;
+// Field points at horizontal distance R in [rLo, rHi]·h (uniform), both points spread over the
+// whole depth: the near (R <= h), middle (h < R <= 12h) and far (R > 12h) regions.
+std::vector<Vec3> depthPoints(double rLo, double rHi, unsigned seed)
+{
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Vec3> out(4096);
+    for (auto& p : out) {
+        const double R = kDepth * (rLo + (rHi - rLo) * u(rng)), th = 2.0 * M_PI * u(rng);
+        p = Vec3(0.3 + R * std::cos(th), -0.2 + R * std::sin(th), -kDepth * u(rng));
+    }
+    return out;
+}
+void finiteDepthRegion(benchmark::State& st, double rLo, double rHi)
+{
+    const double Kh = 0.1 * static_cast<double>(st.range(0));
+    const FiniteDepthGreen g(Kh / kDepth, kDepth);
+    const auto pts = depthPoints(rLo, rHi, 4);
+    const Vec3 xi(0.3, -0.2, -3.0);
+    std::size_t i = 0;
+    for (auto _ : st)
+        benchmark::DoNotOptimize(g.evaluate(pts[i++ & 4095], xi));
+}
+} // namespace
+
+static void BM_finiteDepthGreenNear(benchmark::State& st)
+{
+    finiteDepthRegion(st, 0.0, 1.0);
+}
+BENCHMARK(BM_finiteDepthGreenNear)->Arg(5)->Arg(20)->Arg(50);
+
+static void BM_finiteDepthGreenMiddle(benchmark::State& st)
+{
+    finiteDepthRegion(st, 1.0, 12.0);
+}
+BENCHMARK(BM_finiteDepthGreenMiddle)->Arg(5)->Arg(20)->Arg(50);
+
+static void BM_finiteDepthGreenFar(benchmark::State& st)
+{
+    finiteDepthRegion(st, 12.0, 40.0);
+}
+BENCHMARK(BM_finiteDepthGreenFar)->Arg(5)->Arg(20)->Arg(50);
+
+// The points and K of BM_deepWaveGreen (K = 0.7, |x − ξ| < 20 m, depth < 10 m) in 20 m of
+// water (Kh = 14): the cost beside the deep-water function on the same work.
+static void BM_finiteDepthGreenAsDeep(benchmark::State& st)
+{
+    const auto pts = samplePoints(10.0);
+    const Vec3 xi(0.3, -0.2, -1.0);
+    const FiniteDepthGreen g(0.7, kDepth);
+    std::size_t i = 0;
+    for (auto _ : st)
+        benchmark::DoNotOptimize(g.evaluate(pts[i++ & 4095], xi));
+}
+BENCHMARK(BM_finiteDepthGreenAsDeep);
+
+// Table set-up per (K, h): what each frequency of a finite-depth solve pays once.
+static void BM_finiteDepthSetup(benchmark::State& st)
+{
+    const double Kh = 0.1 * static_cast<double>(st.range(0));
+    deepWaveTerm(1.0, -1.0); // the deep-water tables (built once per process) outside
+    for (auto _ : st)
+        benchmark::DoNotOptimize(FiniteDepthGreen(Kh / kDepth, kDepth));
+}
+BENCHMARK(BM_finiteDepthSetup)->Arg(5)->Arg(20)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
+
+static void BM_finiteDepthPanelNearGauss3(benchmark::State& st)
+{
+    const auto q = square(0.5, -1.0);
+    const PanelGeometry g = computePanelGeometry(q.data(), 4);
+    const FiniteDepthGreen fd(1.0, kDepth);
+    const Vec3 x(0.25, 0.9, -1.1);
+    for (auto _ : st)
+        benchmark::DoNotOptimize(fd.panel(x, q.data(), 4, g));
+}
+BENCHMARK(BM_finiteDepthPanelNearGauss3);
+
+static void BM_finiteDepthPanelLidSelf(benchmark::State& st)
+{
+    const auto q = square(0.4, 0.0);
+    const PanelGeometry g = computePanelGeometry(q.data(), 4);
+    const FiniteDepthGreen fd(1.2, kDepth);
+    for (auto _ : st)
+        benchmark::DoNotOptimize(fd.panel(g.centroid, q.data(), 4, g));
+}
+BENCHMARK(BM_finiteDepthPanelLidSelf);
 
 BENCHMARK_MAIN();
