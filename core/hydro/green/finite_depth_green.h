@@ -42,8 +42,10 @@
 // points between the nodes) to integrals over a fixed μ rule (PV by rules symmetric about each
 // pole) and to the eigenfunction series.
 // Accuracy, measured in tests/unit/green/test_finite_depth.cpp against
-// finiteDepthGreenReference on a deterministic sample of (R/h, z/h, ζ/h, Kh), Kh ∈ [1e-6, 60],
-// R/h ∈ [0, 40]: see docs/validation.md, "Finite-depth Green function".
+// finiteDepthGreenReference on 3198 deterministic points, Kh ∈ {0, 1e-6 … 40}, R/h ∈ [0, 40],
+// z, ζ over the whole depth: worst 4.6e-9 (value) and 1.4e-9 (gradients) of
+// max(|ref|, 0.01 (K + 1/h)^(1 or 2)); docs/validation.md, "Finite-depth Green function".
+// Set-up: ~122–128 patches (0.4 MB), ~20–30 ms of one core per (K, h) (docs/benchmarks.md).
 //
 // Thread safety: a FiniteDepthGreen is immutable after construction; evaluate and the panel
 // integrals may be called from any number of threads.
