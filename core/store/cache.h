@@ -6,10 +6,24 @@
 // Safety contract:
 //  - every store* call is one IMMEDIATE transaction: a frequency row, a blob or the run data is
 //    either committed whole or absent, whatever happens to the process (SIGKILL included);
+//  - every payload (frequency row, run data, result blob) is stored with a SHA-256 checksum of
+//    its bytes and of the columns that identify it (run key and ω; kind and key); every load
+//    verifies it. A payload that fails (damaged on disk, or not decodable) is treated as absent:
+//    a warning names the row once per Cache object, the caller recomputes it, and the next
+//    store of the same row replaces it. check() verifies every payload;
 //  - a hydro run is "complete" only after markHydroRunComplete(), called at the end of a run;
-//  - open() of a file that is not a database, or whose quick_check fails, moves it (and its
-//    -wal/-shm files) aside to "<name>.corrupt-<UTC timestamp>", logs a warning naming both
-//    paths and creates a fresh cache; it never crashes;
+//  - open() of a file that is not a database, whose header sqlite cannot use ("unsupported file
+//    format") or whose quick_check fails moves it (and its -wal/-shm files) aside to
+//    "<name>.corrupt-<UTC timestamp>", logs a warning naming both paths and creates a fresh
+//    cache; it never crashes;
+//  - a cache this process cannot write (CacheOptions::readOnly; a file it may not write; a
+//    read-only file system; a folder where the -wal/-shm files cannot be created) is opened
+//    read-only: nothing is migrated or written, hits are served, store* calls and last-used
+//    updates are skipped (one warning, at the first skipped store, says that results are
+//    computed but not stored), and the maintenance calls (remove*, prune, clear) throw
+//    FileError. A read-only cache of an older schema serves no hits (its rows have no checksums)
+//    and check() reports its version; a damaged read-only cache cannot be set aside: open()
+//    throws FileError;
 //  - several processes (GUI + CLI) may use one file at once: WAL mode, writers queue for up to
 //    the busy timeout (10 s).
 // One Cache object per thread (the connection is not shared between threads).
@@ -29,6 +43,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,13 +51,17 @@
 namespace davit::store {
 
 class Database;
+class Statement;
 struct Migration;
 
 /// Current schema version of the cache file (see cacheMigrations()).
 ///   1: hydro_run, hydro_frequency, result_blob;
-///   2: result_blob.seconds (compute time of the entry) and an index on result_blob.kind.
+///   2: result_blob.seconds (compute time of the entry) and an index on result_blob.kind;
+///   3: checksums: hydro_frequency.checksum, hydro_run.run_data_checksum, result_blob.checksum
+///      (computed at migration for the rows of older files that decode; a row that does not
+///      keeps an empty checksum and counts as damaged).
 /// An older file is migrated in place at open (rows kept); a newer one is refused untouched.
-inline constexpr int kCacheSchemaVersion = 2;
+inline constexpr int kCacheSchemaVersion = 3;
 
 /// The schema steps, from an empty file (0) to kCacheSchemaVersion (tests build old files with
 /// a prefix of this list).
@@ -55,6 +74,9 @@ struct CacheOptions {
     bool quickCheckOnOpen = true;
     /// Clock in seconds since the epoch (tests inject one); empty = system clock.
     std::function<std::int64_t()> now;
+    /// Open read-only (see the safety contract): e.g. to inspect a cache without changing it.
+    /// A cache that cannot be written is opened read-only without this option too.
+    bool readOnly = false;
 };
 
 struct HydroRunInfo {
@@ -105,14 +127,17 @@ struct PruneResult {
 
 struct CheckReport {
     std::vector<std::string> problems; ///< empty: the cache is sound
+    /// How many payloads failed their checksum or did not decode (each is also a problem line).
+    std::int64_t damagedEntries = 0;
     bool ok() const { return problems.empty(); }
 };
 
 class Cache {
 public:
     /// Opens or creates the cache file (creating its folders). See the safety contract above.
-    /// Throws FileError when the folder cannot be created, InputError when the file was written
-    /// by a newer Davit, SqliteError when the file stays locked beyond the busy timeout.
+    /// Throws FileError when the folder cannot be created, when a missing file cannot be created
+    /// or a damaged one cannot be set aside (read-only); InputError when the file was written
+    /// by a newer Davit; SqliteError when the file stays locked beyond the busy timeout.
     static Cache open(const std::filesystem::path& path, const CacheOptions& options = {});
 
     Cache(Cache&&) noexcept;
@@ -120,22 +145,29 @@ public:
     ~Cache();
 
     const std::filesystem::path& path() const { return m_path; }
-    /// Where open() moved a damaged file, if it did.
+    /// Where open() moved a damaged file, if it did, and what was wrong with it.
     const std::optional<std::filesystem::path>& setAsidePath() const { return m_setAside; }
+    const std::string& setAsideReason() const { return m_setAsideReason; }
+    /// True when the cache is used read-only (see the safety contract), and why
+    /// (e.g. "it is on a read-only file system"; empty when writable).
+    bool isReadOnly() const { return m_readOnly; }
+    const std::string& readOnlyReason() const { return m_readOnlyReason; }
 
     // ---- panel solutions (hydro runs) ----
     /// Creates the run if it is new (not complete) and refreshes its last-used time; an existing
-    /// run keeps its rows and its completion state.
+    /// run keeps its rows and its completion state. The store* and mark* calls do nothing on a
+    /// read-only cache.
     void beginHydroRun(std::string_view key, std::string_view description);
     /// Stores the run-level data of `database` (bodies, headings, ρ, g, depth, lids, field
     /// points, A(0), A(∞), checks); its `frequencies` are ignored. Creates the run if needed.
     void storeHydroRunData(std::string_view key, const HydroDatabase& database);
     /// One frequency row, committed whole in its own transaction (replaces a row of the same ω).
-    /// Creates the run if needed. Throws InputError for ω <= 0 or not finite.
+    /// Creates the run if needed. Throws InputError for ω <= 0 or not finite, and for a solved
+    /// row (ok) whose matrices do not have the shapes of hydro_result.h or are not finite.
     void storeHydroFrequency(std::string_view key, const HydroFrequencyResult& result);
     /// The rows of `omegas` that are stored (each within |Δω| <= tolerance), in the order of
-    /// `omegas`; missing ones are simply absent. Failed rows (ok = false) are returned only when
-    /// includeFailed, so that a caller can retry them.
+    /// `omegas`; missing and damaged ones are absent. Failed rows (ok = false) are returned only
+    /// when includeFailed, so that a caller can retry them.
     std::vector<HydroFrequencyResult> loadHydroFrequencies(std::string_view key,
                                                            const std::vector<double>& omegas,
                                                            double tolerance = 1e-9,
@@ -144,8 +176,8 @@ public:
     std::vector<double> hydroFrequencyList(std::string_view key);
     /// Marks the run complete (call at the very end of a run) with free-text metadata.
     void markHydroRunComplete(std::string_view key, std::string_view metadata);
-    /// Run data and every stored frequency (ascending ω); nullopt when the run or its run data
-    /// is absent.
+    /// Run data and every stored frequency that is sound (ascending ω); nullopt when the run or
+    /// its run data is absent or damaged.
     std::optional<HydroDatabase> loadHydroDatabase(std::string_view key);
     std::optional<HydroRunInfo> hydroRun(std::string_view key);
     /// Every run, most recently used first.
@@ -158,16 +190,19 @@ public:
     // ---- generic result blobs (motion results, polar grids, ...) ----
     /// Stores (or replaces) one blob in its own transaction. kind: e.g. "motion", "polar".
     /// seconds: what computing the result took (reported when it is reused; 0: unknown).
+    /// Throws InputError when a blob of a kind listed below (kBlobMotion, ...) does not decode.
     void storeBlob(std::string_view kind, std::string_view key, const Bytes& data,
                    std::string_view meta = {}, double seconds = 0.0);
-    /// The blob, refreshing its last-used time; nullopt when absent.
+    /// The blob, refreshing its last-used time; nullopt when absent or damaged.
     std::optional<BlobEntry> loadBlob(std::string_view kind, std::string_view key);
     bool removeBlob(std::string_view kind, std::string_view key);
 
     // ---- maintenance ----
     CacheInfo info();
     PruneResult prune(const PruneOptions& options);
-    /// PRAGMA integrity_check, foreign_key_check and the expected tables and columns.
+    /// PRAGMA integrity_check, foreign_key_check, the schema version, the expected tables and
+    /// columns, and every payload's checksum and decoding (one problem line per damaged
+    /// payload, naming it). Works on a read-only cache.
     CheckReport check();
     /// Removes every entry (the file stays, emptied).
     void clear();
@@ -181,11 +216,30 @@ private:
     void touchRun(std::string_view key);
     void ensureRun(std::string_view key, std::string_view description);
     void reclaimSpace();
+    /// The frequency row under the cursor (columns omega, ok, data, checksum), or nullopt (and
+    /// a warning) when it is damaged.
+    std::optional<HydroFrequencyResult> readFrequencyRow(Statement& st, std::string_view key);
+    void openWritable(const CacheOptions& options);
+    void openReadOnly(const CacheOptions& options, std::string reason);
+    /// True (and one warning) when a store must be skipped because the cache is read-only.
+    bool skipStore();
+    /// Throws FileError for a maintenance call on a read-only cache.
+    void requireWritable(const char* what) const;
+    /// Logs (once per row name) that a payload is damaged and is treated as absent.
+    void reportDamaged(const std::string& row, const std::string& why);
+    /// False for a read-only cache whose schema is not the current one: it serves no rows.
+    bool usable() const { return m_usable; }
 
     std::unique_ptr<Database> m_db;
     std::filesystem::path m_path;
     std::optional<std::filesystem::path> m_setAside;
+    std::string m_setAsideReason;
     std::function<std::int64_t()> m_now;
+    bool m_readOnly = false;
+    bool m_usable = true;
+    bool m_warnedReadOnly = false;
+    std::string m_readOnlyReason;
+    std::set<std::string> m_warnedDamaged;
 };
 
 /// --cache FILE if given, else $DAVIT_CACHE, else the XDG default (base/paths.h).

@@ -44,6 +44,7 @@ enum Tag : std::uint8_t {
     TagMesh = 11,
     TagKey = 12,
     TagPanels = 13,
+    TagBytes = 14,
 };
 
 } // namespace
@@ -293,6 +294,14 @@ HashBuilder& HashBuilder::addKey(std::string_view hexKey)
     tag(TagKey);
     raw64(hexKey.size());
     m_sha.update(hexKey);
+    return *this;
+}
+
+HashBuilder& HashBuilder::addBytes(const void* data, std::size_t size)
+{
+    tag(TagBytes);
+    raw64(size);
+    m_sha.update(data, size);
     return *this;
 }
 

@@ -7,7 +7,7 @@
 //   every value starts with a one-byte type tag, so add(1) and add(1.0) differ;
 //   double: the IEEE-754 bits as uint64 with -0.0 mapped to +0.0 and every NaN mapped to the
 //           single quiet NaN 0x7ff8000000000000 (±inf keep their bits);
-//   int64, bool (one byte); string: uint64 length + UTF-8 bytes;
+//   int64, bool (one byte); string: uint64 length + UTF-8 bytes; bytes: uint64 length + bytes;
 //   matrix: rows and cols as uint64, then every coefficient column-major (complex: re, im);
 //   PanelMesh: vertex count, vertices (x, y, z), panel count, per panel its 4 vertex indices
 //           (-1 for a triangle's 4th), kind and body. The mesh name (free text) is NOT hashed.
@@ -92,6 +92,8 @@ public:
     HashBuilder& add(const PanelMesh& mesh);
     /// Feeds another key (hex string), e.g. the panel-solution key into a motion key.
     HashBuilder& addKey(std::string_view hexKey);
+    /// Raw bytes as they are (tag, uint64 length, the bytes), e.g. a serialised cache blob.
+    HashBuilder& addBytes(const void* data, std::size_t size);
 
     /// The digest so far (the builder can go on being fed).
     Sha256::Digest digest() const;

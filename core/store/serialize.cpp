@@ -3,6 +3,7 @@
 #include "base/error.h"
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -25,6 +26,58 @@ constexpr std::string_view kPolarSetMagic = "DPS1";
 constexpr std::uint16_t kPolarSetVersion = 1;
 // A matrix dimension above this is not a Davit result (guards allocation on a damaged blob).
 constexpr std::uint32_t kMaxDimension = 1u << 24;
+
+[[noreturn]] void damaged(const std::string& what, const std::string& problem,
+                          const std::string& found, const std::string& expected)
+{
+    throw InputError("the cache entry " + what + " is damaged: " + problem, found, expected,
+                     "run 'davit-cli db check'; the entry is recomputed when it is needed");
+}
+
+std::string shape(const Eigen::MatrixXd& m)
+{
+    return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
+}
+std::string shape(const Eigen::MatrixXcd& m)
+{
+    return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
+}
+
+template <typename M>
+void requireShape(const M& m, Eigen::Index rows, Eigen::Index cols, const char* name,
+                  const std::string& what)
+{
+    if (m.rows() != rows || m.cols() != cols)
+        damaged(what, std::string(name) + " has the wrong shape", shape(m),
+                std::to_string(rows) + " x " + std::to_string(cols));
+}
+
+template <typename M> void requireFinite(const M& m, const char* name, const std::string& what)
+{
+    if (!m.allFinite())
+        damaged(what, std::string(name) + " holds a value that is not finite in a solved row",
+                "NaN or Inf", "finite values (a failed row has ok = 0)");
+}
+
+/// A solved row (ok) has the shapes of HydroFrequencyResult (hydro_result.h) and finite values;
+/// a failed row is NaN by definition and is only read.
+void validateSolvedRow(const HydroFrequencyResult& f, const std::string& what)
+{
+    const Eigen::Index n = f.addedMass.rows(), nh = f.froudeKrylov.cols(),
+                       np = f.radiatedElevation.rows();
+    requireShape(f.addedMass, n, n, "the added-mass matrix", what);
+    requireShape(f.damping, n, n, "the damping matrix", what);
+    requireShape(f.froudeKrylov, n, nh, "the Froude-Krylov force", what);
+    requireShape(f.diffraction, n, nh, "the diffraction force", what);
+    requireShape(f.radiatedElevation, np, n, "the radiated elevation", what);
+    requireShape(f.diffractedElevation, np, nh, "the diffracted elevation", what);
+    requireFinite(f.addedMass, "the added-mass matrix", what);
+    requireFinite(f.damping, "the damping matrix", what);
+    requireFinite(f.froudeKrylov, "the Froude-Krylov force", what);
+    requireFinite(f.diffraction, "the diffraction force", what);
+    requireFinite(f.radiatedElevation, "the radiated elevation", what);
+    requireFinite(f.diffractedElevation, "the diffracted elevation", what);
+}
 } // namespace
 
 // ---- ByteWriter -----------------------------------------------------------------------------
@@ -283,7 +336,12 @@ HydroFrequencyResult decodeHydroFrequency(const Bytes& bytes, const std::string&
     const std::uint16_t version = r.header(kFrequencyMagic, kFrequencyVersion);
     HydroFrequencyResult f;
     f.omega = r.f64();
-    f.ok = r.u8() != 0;
+    const std::uint8_t ok = r.u8();
+    if (ok > 1)
+        damaged(what, "the ok flag is neither 0 nor 1", std::to_string(ok), "0 or 1");
+    f.ok = ok == 1;
+    if (f.ok && !(std::isfinite(f.omega) && f.omega > 0.0))
+        damaged(what, "the wave frequency is not positive", std::to_string(f.omega), "> 0 rad/s");
     f.failure = r.str();
     f.addedMass = r.matrix();
     f.damping = r.matrix();
@@ -294,6 +352,8 @@ HydroFrequencyResult decodeHydroFrequency(const Bytes& bytes, const std::string&
     if (version >= 2)
         f.reciprocalCondition = r.f64();
     r.expectEnd();
+    if (f.ok)
+        validateSolvedRow(f, what);
     return f;
 }
 
@@ -339,10 +399,11 @@ void decodeHydroRunData(const Bytes& bytes, const std::string& what, HydroDataba
 {
     ByteReader r(bytes, what);
     const std::uint16_t version = r.header(kRunMagic, kRunVersion);
+    // A body takes at least 48 bytes: name length, reference point, yaw, two panel counts.
     const std::uint32_t nBodies = r.u32();
-    if (nBodies > bytes.size())
-        throw InputError("the cache entry " + what + " is damaged", std::to_string(nBodies),
-                         "a body count that fits the entry", "run 'davit-cli db clear'");
+    if (nBodies > bytes.size() / 48)
+        damaged(what, "the body count does not fit the entry", std::to_string(nBodies),
+                "<= " + std::to_string(bytes.size() / 48));
     db.bodies.assign(nBodies, {});
     for (auto& b : db.bodies) {
         b.name = r.str();
@@ -356,7 +417,10 @@ void decodeHydroRunData(const Bytes& bytes, const std::string& what, HydroDataba
     db.rho = r.f64();
     db.g = r.f64();
     db.depth = r.f64();
-    db.lids = r.u8() != 0;
+    const std::uint8_t lids = r.u8();
+    if (lids > 1)
+        damaged(what, "the lids flag is neither 0 nor 1", std::to_string(lids), "0 or 1");
+    db.lids = lids == 1;
     const std::uint64_t nPoints = r.count(24);
     db.fieldPoints.assign(static_cast<std::size_t>(nPoints), Eigen::Vector3d::Zero());
     for (auto& p : db.fieldPoints)
@@ -382,6 +446,11 @@ void decodeHydroRunData(const Bytes& bytes, const std::string& what, HydroDataba
         t.nFrequencies = static_cast<int>(r.u32());
     }
     r.expectEnd();
+    const auto n = static_cast<Eigen::Index>(6 * db.bodies.size());
+    if (db.addedMassZero.size() > 0)
+        requireShape(db.addedMassZero, n, n, "A(0)", what);
+    if (db.addedMassInfinity.size() > 0)
+        requireShape(db.addedMassInfinity, n, n, "A(inf)", what);
 }
 
 // ---- motion results -------------------------------------------------------------------------
@@ -475,10 +544,16 @@ LarStatistics decodeLarStatistics(const Bytes& bytes, const std::string& what)
                              std::to_string(kLarParameterCount),
                          "it was written by another Davit version; it will be recomputed after "
                          "'davit-cli db clear'");
+    const auto ns = static_cast<Eigen::Index>(s.speeds.size()),
+               nh = static_cast<Eigen::Index>(s.headings.size());
     for (int c = 0; c < kConfigurationCount; ++c)
         for (int p = 0; p < kLarParameterCount; ++p) {
-            s.rms[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)] = r.matrix();
-            s.tz[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)] = r.matrix();
+            auto& rms = s.rms[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)];
+            auto& tz = s.tz[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)];
+            rms = r.matrix();
+            tz = r.matrix();
+            requireShape(rms, ns, nh, "an RMS matrix", what);
+            requireShape(tz, ns, nh, "a Tz matrix", what);
         }
     r.expectEnd();
     return s;
@@ -498,7 +573,7 @@ void writeGrid(ByteWriter& w, const PolarGrid& g)
     w.f64(g.limit);
 }
 
-PolarGrid readGrid(ByteReader& r)
+PolarGrid readGrid(ByteReader& r, const std::string& what)
 {
     PolarGrid g;
     for (std::string* s :
@@ -508,6 +583,8 @@ PolarGrid readGrid(ByteReader& r)
     g.headings = r.doubles();
     g.values = r.matrix();
     g.limit = r.f64();
+    requireShape(g.values, static_cast<Eigen::Index>(g.speeds.size()),
+                 static_cast<Eigen::Index>(g.headings.size()), "a polar grid", what);
     return g;
 }
 } // namespace
@@ -524,7 +601,7 @@ PolarGrid decodePolarGrid(const Bytes& bytes, const std::string& what)
 {
     ByteReader r(bytes, what);
     r.header(kPolarMagic, kPolarVersion);
-    PolarGrid g = readGrid(r);
+    PolarGrid g = readGrid(r, what);
     r.expectEnd();
     return g;
 }
@@ -546,7 +623,7 @@ std::vector<PolarGrid> decodePolarGrids(const Bytes& bytes, const std::string& w
     // A grid has at least six strings, two lists, a matrix shape and the limit: 80 bytes.
     std::vector<PolarGrid> grids(static_cast<std::size_t>(r.count(80)));
     for (PolarGrid& g : grids)
-        g = readGrid(r);
+        g = readGrid(r, what);
     r.expectEnd();
     return grids;
 }

@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
 #include <thread>
 
 namespace davit::store {
@@ -12,6 +13,24 @@ std::string codeName(int code)
 {
     const char* s = sqlite3_errstr(code);
     return s ? s : "unknown";
+}
+
+/// "file:" URI of a path (RFC 3986 percent-encoding of everything but unreserved characters and
+/// '/'), absolute so that it never starts with an authority ("file://host").
+std::string fileUri(const std::filesystem::path& path, const char* query)
+{
+    static const char* hex = "0123456789ABCDEF";
+    std::string uri = "file:";
+    for (const unsigned char c : std::filesystem::absolute(path).lexically_normal().string()) {
+        if (std::isalnum(c) || c == '/' || c == '-' || c == '.' || c == '_' || c == '~') {
+            uri.push_back(static_cast<char>(c));
+        } else {
+            uri.push_back('%');
+            uri.push_back(hex[c >> 4]);
+            uri.push_back(hex[c & 15]);
+        }
+    }
+    return uri + "?" + query;
 }
 
 std::string shortSql(std::string_view sql)
@@ -40,10 +59,22 @@ bool SqliteError::isCorruption() const noexcept
     return primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB;
 }
 
+bool SqliteError::isDamagedFile() const noexcept
+{
+    return isCorruption() || ((m_code & 0xff) == SQLITE_ERROR &&
+                              m_sqliteMessage.find("unsupported file format") != std::string::npos);
+}
+
 bool SqliteError::isBusy() const noexcept
 {
     const int primary = m_code & 0xff;
     return primary == SQLITE_BUSY || primary == SQLITE_LOCKED;
+}
+
+bool SqliteError::isReadOnlyFailure() const noexcept
+{
+    const int primary = m_code & 0xff;
+    return primary == SQLITE_READONLY || primary == SQLITE_CANTOPEN || primary == SQLITE_PERM;
 }
 
 // ---- Statement ------------------------------------------------------------------------------
@@ -203,13 +234,17 @@ Database Database::open(const std::filesystem::path& path, const OpenOptions& op
 {
     Database db;
     db.m_path = path;
+    const bool readOnly = options.readOnly || options.immutable;
     int flags = SQLITE_OPEN_NOMUTEX;
-    if (options.readOnly)
-        flags |= SQLITE_OPEN_READONLY;
-    else
+    std::string name = path.string();
+    if (readOnly) {
+        flags |= SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+        name = fileUri(path, options.immutable ? "immutable=1" : "mode=ro");
+    } else {
         flags |= SQLITE_OPEN_READWRITE | (options.create ? SQLITE_OPEN_CREATE : 0);
+    }
     sqlite3* handle = nullptr;
-    const int rc = sqlite3_open_v2(path.string().c_str(), &handle, flags, nullptr);
+    const int rc = sqlite3_open_v2(name.c_str(), &handle, flags, nullptr);
     if (rc != SQLITE_OK) {
         const std::string message = handle ? sqlite3_errmsg(handle) : codeName(rc);
         sqlite3_close_v2(handle);
@@ -217,11 +252,17 @@ Database Database::open(const std::filesystem::path& path, const OpenOptions& op
                           "check that the folder exists and is writable");
     }
     db.m_db = handle;
+    // The unix VFS opens a file it may only read read-only without saying so; the first write
+    // would fail. Say it now, so that the caller can choose a read-only connection.
+    if (!readOnly && sqlite3_db_readonly(handle, "main") == 1)
+        throw SqliteError("cannot open the database " + path.string() + " for writing", {},
+                          "the file is read-only for this process", SQLITE_READONLY,
+                          "open it read-only, or make it writable");
     sqlite3_extended_result_codes(handle, 0);
     sqlite3_busy_timeout(handle, static_cast<int>(options.busyTimeout.count()));
     // journal_mode needs a lock on a fresh file; the busy handler does not cover every path
     // of this pragma, so retry a few times before giving up.
-    if (!options.readOnly) {
+    if (!readOnly) {
         // Takes effect only on a database without tables (a new file); ignored otherwise.
         if (options.incrementalAutoVacuum)
             db.exec("PRAGMA auto_vacuum = INCREMENTAL");
@@ -311,6 +352,11 @@ std::int64_t Database::lastInsertRowId() const
 int Database::changes() const
 {
     return sqlite3_changes(m_db);
+}
+
+bool Database::isReadOnly() const
+{
+    return m_db && sqlite3_db_readonly(m_db, "main") == 1;
 }
 
 std::string Database::errorMessage() const

@@ -39,8 +39,14 @@ public:
     const std::string& sqliteMessage() const noexcept { return m_sqliteMessage; }
     /// True for SQLITE_CORRUPT and SQLITE_NOTADB: the file is damaged or not a database.
     bool isCorruption() const noexcept;
+    /// isCorruption(), or a header sqlite cannot use (SQLITE_ERROR "unsupported file format",
+    /// e.g. a damaged schema format number at offset 44 of the file).
+    bool isDamagedFile() const noexcept;
     /// True for SQLITE_BUSY and SQLITE_LOCKED.
     bool isBusy() const noexcept;
+    /// True for SQLITE_READONLY, SQLITE_CANTOPEN and SQLITE_PERM: the file (or its folder, where
+    /// the -wal and -shm files live) cannot be written.
+    bool isReadOnlyFailure() const noexcept;
 
 private:
     std::string m_sql, m_sqliteMessage;
@@ -103,7 +109,12 @@ private:
 
 struct OpenOptions {
     std::chrono::milliseconds busyTimeout{10000};
+    /// SQLITE_OPEN_READONLY: no PRAGMA that writes is run and the WAL mode is left as it is.
     bool readOnly = false;
+    /// Read-only and "immutable" (sqlite URI parameter): no locks, no -wal/-shm files are
+    /// opened or created. Only for a file nobody can change (a read-only file system) that has
+    /// no write-ahead log: a WAL's committed transactions would be ignored.
+    bool immutable = false;
     bool create = true; ///< create the file when missing (ignored when readOnly)
     /// A new file gets auto_vacuum = INCREMENTAL (free pages can be returned with
     /// PRAGMA incremental_vacuum, without the exclusive access VACUUM needs).
@@ -114,7 +125,9 @@ struct OpenOptions {
 class Database {
 public:
     /// Opens (and by default creates) the file and applies the connection settings listed at the
-    /// top of this header. Throws SqliteError.
+    /// top of this header. Throws SqliteError; a read-write open of a file that the system lets
+    /// this process only read (sqlite falls back to read-only by itself) throws SqliteError with
+    /// code SQLITE_READONLY instead of returning a connection that fails at the first write.
     static Database open(const std::filesystem::path& path, const OpenOptions& options = {});
 
     Database() = default;
@@ -142,6 +155,8 @@ public:
     std::vector<std::string> integrityProblems(bool full);
 
     sqlite3* handle() const { return m_db; }
+    /// True when the connection cannot write the main database (opened read-only).
+    bool isReadOnly() const;
     /// The connection's last error message.
     std::string errorMessage() const;
 

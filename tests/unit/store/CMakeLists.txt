@@ -1,9 +1,10 @@
-# Tests of core/store. store_writer_helper is the child process of the crash and concurrency
-# tests (it links only davit_store, no Qt).
+# Tests of core/store. store_writer_helper is the child process of the crash, concurrency and
+# CLI tests (no Qt); it links sqlite3 itself for its test-only VFS shim (kill_vfs.h), which is
+# never part of Davit (davit_store keeps sqlite3 PRIVATE).
 davit_add_test(NAME test_store SOURCES test_store.cpp LIBS davit_store LABELS unit)
 
-add_executable(store_writer_helper store_writer_helper.cpp)
-target_link_libraries(store_writer_helper PRIVATE davit_store)
+add_executable(store_writer_helper store_writer_helper.cpp kill_vfs.cpp)
+target_link_libraries(store_writer_helper PRIVATE davit_store SQLite::SQLite3)
 davit_set_warnings(store_writer_helper)
 
 davit_add_test(NAME test_store_crash SOURCES test_store_crash.cpp LIBS davit_store
@@ -11,6 +12,21 @@ davit_add_test(NAME test_store_crash SOURCES test_store_crash.cpp LIBS davit_sto
 target_compile_definitions(test_store_crash PRIVATE
                            STORE_HELPER="$<TARGET_FILE:store_writer_helper>")
 add_dependencies(test_store_crash store_writer_helper)
+
+# Kill at every file-changing call of a run (test_store_kill.cpp): one CTest entry per
+# pre-state and write mode (a few hundred kills each), so that each stays well within its limit.
+add_executable(test_store_kill test_store_kill.cpp)
+set_target_properties(test_store_kill PROPERTIES AUTOMOC ON)
+target_link_libraries(test_store_kill PRIVATE davit_store Qt6::Test)
+target_compile_definitions(test_store_kill PRIVATE
+                           STORE_HELPER="$<TARGET_FILE:store_writer_helper>")
+davit_set_warnings(test_store_kill)
+add_dependencies(test_store_kill store_writer_helper)
+foreach(_case newFile newFileTornWrites schema2File schema2FileTornWrites)
+  add_test(NAME test_store_crash_kill_${_case} COMMAND test_store_kill ${_case})
+  set_tests_properties(test_store_crash_kill_${_case} PROPERTIES LABELS unit TIMEOUT 120
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=120000")
+endforeach()
 
 # davit-cli db end to end (script: cli_db_test.cmake).
 add_test(NAME test_store_cli

@@ -4,10 +4,13 @@
 // (bit for bit) what was computed, whichever process computed it and however often it was killed.
 
 #include "hydro/hydro_result.h"
+#include "store/serialize.h"
 
 #include <cmath>
 #include <complex>
 #include <cstring>
+#include <string>
+#include <vector>
 
 namespace davit::storetest {
 
@@ -76,6 +79,55 @@ inline std::vector<double> syntheticOmegas(int n)
     for (int i = 0; i < n; ++i)
         w.push_back(0.05 * (i + 1));
     return w;
+}
+
+/// Key of the helper's motion blob of frequency index i of run `key`, and of its polar blob.
+inline std::string motionKey(const std::string& key, std::size_t i)
+{
+    return key + "-motion-" + std::to_string(i);
+}
+inline std::string polarKey(const std::string& key)
+{
+    return key + "-polar";
+}
+
+/// A small but real motion result (decodable), different for every frequency.
+inline store::Bytes motionBlob(double omega)
+{
+    store::MotionCells m;
+    m.speeds = {0.0, 2.5};
+    m.headings = {0.0, 3.141592653589793};
+    m.omegas = {omega};
+    m.nModes = 12;
+    for (std::size_t c = 0; c < m.nCells(); ++c) {
+        Eigen::VectorXcd xi(12);
+        for (int k = 0; k < 12; ++k)
+            xi(k) = {omega * (k + 1), -0.5 * static_cast<double>(c)};
+        m.xi.push_back(xi);
+        m.elevation.emplace_back(omega, static_cast<double>(c));
+    }
+    return store::encodeMotionCells(m);
+}
+
+/// Polar grids named as Davit names them, so that a damaged name can be looked for.
+inline store::Bytes polarBlob()
+{
+    std::vector<PolarGrid> grids;
+    for (const char* configuration : {"alone", "interaction"}) {
+        PolarGrid g;
+        g.parameter = "relative_lateral_displacement";
+        g.label = "Relative lateral displacement";
+        g.unit = "m";
+        g.statistic = "significant";
+        g.configuration = configuration;
+        g.seaState = "helper sea";
+        g.speeds = {0.0, 2.5};
+        g.headings = {0.0, 1.5707963267948966, 3.141592653589793};
+        g.values = Eigen::MatrixXd::Constant(2, 3, 0.25);
+        g.limit = 0.5;
+        grids.push_back(g);
+    }
+    return store::encodePolarGrids(grids);
 }
 
 template <typename M> bool sameBits(const M& a, const M& b)

@@ -359,18 +359,24 @@ private slots:
         const auto run = storetest::syntheticRun(2, 5, 3);
         auto f = storetest::syntheticFrequency(run, 0.75);
         f.addedMass(1, 2) = -0.0;
-        f.damping(0, 0) = std::bit_cast<double>(std::uint64_t(0x7ff0000000000abcULL)); // NaN
         const auto back = decodeHydroFrequency(encodeHydroFrequency(f), "test");
         QVERIFY(sameBits(f, back));
         QCOMPARE(back.addedMass.rows(), 12);
         QCOMPARE(back.froudeKrylov.cols(), 5);
-        // A failed frequency keeps its reason.
+        // A failed frequency keeps its reason and its NaN payloads bit for bit.
         HydroFrequencyResult failed;
         failed.omega = 3.0;
         failed.ok = false;
         failed.failure = "singular influence matrix";
         failed.addedMass = Eigen::MatrixXd::Constant(12, 12, std::nan(""));
+        failed.damping = Eigen::MatrixXd::Constant(12, 12, 1.0);
+        failed.damping(0, 0) = std::bit_cast<double>(std::uint64_t(0x7ff0000000000abcULL));
         QVERIFY(sameBits(failed, decodeHydroFrequency(encodeHydroFrequency(failed), "test")));
+        // A solved row never holds NaN (the solver turns such a frequency into a failed one):
+        // one that does is damaged, and is refused when read (issue 15: 64 overwritten bytes
+        // decoded into NaN).
+        f.damping(0, 0) = std::nan("");
+        QVERIFY_THROWS_EXCEPTION(InputError, decodeHydroFrequency(encodeHydroFrequency(f), "nan"));
     }
     void damagedBlobsThrow()
     {
@@ -566,22 +572,21 @@ private slots:
             f.bind(1, key)
                 .bindBlob(2, encodeHydroFrequency(storetest::syntheticFrequency(run, 0.5)))
                 .exec();
-            Statement b(db, "INSERT INTO result_blob VALUES ('polar', 'p1', x'0102', 'old', 100, "
-                            "100)");
-            b.exec();
+            Statement b(db, "INSERT INTO result_blob VALUES ('polar', 'p1', ?1, 'old', 100, 100)");
+            b.bindBlob(1, storetest::polarBlob()).exec();
         }
         auto cache = Cache::open(file);
         QCOMPARE(cache.info().schemaVersion, kCacheSchemaVersion);
-        QCOMPARE(kCacheSchemaVersion, 2);
+        QCOMPARE(kCacheSchemaVersion, 3);
         QVERIFY(cache.check().ok());
         QVERIFY(cache.hydroRun(key)->complete);
         QCOMPARE(cache.loadHydroFrequencies(key, {0.5}).size(), std::size_t(1));
         const auto old = cache.loadBlob(kBlobPolar, "p1");
         QVERIFY(old);
-        QCOMPARE(old->data, Bytes({1, 2}));
+        QCOMPARE(old->data, storetest::polarBlob());
         QCOMPARE(old->meta, std::string("old"));
         QCOMPARE(old->seconds, 0.0); // unknown for rows of version 1
-        cache.storeBlob(kBlobMotion, "m1", Bytes(3, 1), "new", 4.25);
+        cache.storeBlob(kBlobMotion, "m1", storetest::motionBlob(0.5), "new", 4.25);
         QCOMPARE(cache.loadBlob(kBlobMotion, "m1")->seconds, 4.25);
     }
     void openCreatesFoldersAndSchema()
@@ -696,20 +701,22 @@ private slots:
         o.now = [&] { return clock; };
         auto cache = Cache::open(dir.path / "c.sqlite", o);
         const Bytes a(1000, 7), b(300, 9);
-        cache.storeBlob(kBlobMotion, "m1", a, "speed 0-30 kn");
-        cache.storeBlob(kBlobPolar, "p1", b);
-        cache.storeBlob(kBlobPolar, "p2", b);
+        // Kinds other than Davit's own (motion, statistics, polar) hold any bytes.
+        const std::string kindA = "kind-a", kindB = "kind-b";
+        cache.storeBlob(kindA, "m1", a, "speed 0-30 kn");
+        cache.storeBlob(kindB, "p1", b);
+        cache.storeBlob(kindB, "p2", b);
         clock = 6000;
-        auto e = cache.loadBlob(kBlobMotion, "m1");
+        auto e = cache.loadBlob(kindA, "m1");
         QVERIFY(e);
         QCOMPARE(e->data, a);
         QCOMPARE(e->meta, std::string("speed 0-30 kn"));
         QCOMPARE(e->created, std::int64_t(5000));
         QCOMPARE(e->lastUsed, std::int64_t(6000));
-        QVERIFY(!cache.loadBlob(kBlobMotion, "p1")); // kinds are separate name spaces
-        cache.storeBlob(kBlobMotion, "m1", b, "replaced");
-        QCOMPARE(cache.loadBlob(kBlobMotion, "m1")->data, b);
-        QCOMPARE(cache.loadBlob(kBlobMotion, "m1")->created, std::int64_t(5000));
+        QVERIFY(!cache.loadBlob(kindA, "p1")); // kinds are separate name spaces
+        cache.storeBlob(kindA, "m1", b, "replaced");
+        QCOMPARE(cache.loadBlob(kindA, "m1")->data, b);
+        QCOMPARE(cache.loadBlob(kindA, "m1")->created, std::int64_t(5000));
         const auto run = storetest::syntheticRun(1, 2, 0);
         cache.storeHydroRunData("h1", run);
         cache.storeHydroFrequency("h1", storetest::syntheticFrequency(run, 1.0));
@@ -718,7 +725,7 @@ private slots:
         QCOMPARE(info.hydroRunsComplete, std::int64_t(0));
         QCOMPARE(info.hydroFrequencies, std::int64_t(1));
         QCOMPARE(info.blobs.size(), std::size_t(2));
-        QCOMPARE(info.blobs[0].kind, std::string("motion"));
+        QCOMPARE(info.blobs[0].kind, kindA);
         QCOMPARE(info.blobs[0].bytes, std::int64_t(300));
         QCOMPARE(info.blobs[1].count, std::int64_t(2));
         QCOMPARE(info.blobs[1].bytes, std::int64_t(600));
@@ -728,8 +735,12 @@ private slots:
         QCOMPARE(info.hydroBytes, expectedHydro);
         QCOMPARE(info.payloadBytes(), expectedHydro + 900);
         QVERIFY(info.fileBytes > 0);
-        QVERIFY(cache.removeBlob(kBlobPolar, "p2"));
-        QVERIFY(!cache.removeBlob(kBlobPolar, "p2"));
+        QVERIFY(cache.removeBlob(kindB, "p2"));
+        QVERIFY(!cache.removeBlob(kindB, "p2"));
+        // A blob of Davit's own kinds must decode to be stored.
+        QVERIFY_THROWS_EXCEPTION(InputError, cache.storeBlob(kBlobMotion, "m2", a));
+        QVERIFY_THROWS_EXCEPTION(InputError, cache.storeBlob(kBlobPolar, "p3", b));
+        QVERIFY(!cache.loadBlob(kBlobMotion, "m2"));
     }
     void pruneByAgeAndSize()
     {
@@ -740,28 +751,28 @@ private slots:
         auto cache = Cache::open(dir.path / "c.sqlite", o);
         const std::int64_t day = 86400;
         clock = 0 * day;
-        cache.storeBlob("motion", "old", Bytes(100, 1));
+        cache.storeBlob("kind-m", "old", Bytes(100, 1));
         clock = 10 * day;
-        cache.storeBlob("motion", "mid", Bytes(200, 1));
+        cache.storeBlob("kind-m", "mid", Bytes(200, 1));
         const auto run = storetest::syntheticRun(1, 2, 0);
         cache.storeHydroFrequency("run", storetest::syntheticFrequency(run, 1.0));
         clock = 20 * day;
-        cache.storeBlob("polar", "new", Bytes(300, 1));
+        cache.storeBlob("kind-p", "new", Bytes(300, 1));
         // Loading refreshes "old": it is now the newest.
         clock = 21 * day;
-        QVERIFY(cache.loadBlob("motion", "old"));
+        QVERIFY(cache.loadBlob("kind-m", "old"));
         clock = 30 * day;
         // Older than 15 days: "mid" (last used day 10) and the run (day 10).
         auto r = cache.prune({15.0, std::nullopt});
         QCOMPARE(r.blobsRemoved, std::int64_t(1));
         QCOMPARE(r.hydroRunsRemoved, std::int64_t(1));
-        QVERIFY(!cache.loadBlob("motion", "mid"));
+        QVERIFY(!cache.loadBlob("kind-m", "mid"));
         QCOMPARE(cache.info().hydroFrequencies, std::int64_t(0)); // rows went with the run
         // Size: keep at most 350 payload bytes -> drop the least recently used ("new", day 20).
         r = cache.prune({std::nullopt, 350});
         QCOMPARE(r.blobsRemoved, std::int64_t(1));
         QCOMPARE(r.bytesRemoved, std::int64_t(300));
-        QVERIFY(cache.loadBlob("motion", "old"));
+        QVERIFY(cache.loadBlob("kind-m", "old"));
         QCOMPARE(cache.prune({std::nullopt, 0}).blobsRemoved, std::int64_t(1));
         QCOMPARE(cache.info().payloadBytes(), std::int64_t(0));
         QVERIFY_THROWS_EXCEPTION(InputError, cache.prune({-1.0, std::nullopt}));
@@ -826,7 +837,7 @@ private slots:
         QCOMPARE(fs::file_size(aside), std::uintmax_t(65536));
         QVERIFY(cache.check().ok());
         QCOMPARE(cache.info().hydroRuns, std::int64_t(0));
-        cache.storeBlob("motion", "k", Bytes(10, 1));
+        cache.storeBlob("test", "k", Bytes(10, 1));
         bool warned = false;
         for (const auto& m : log.messages)
             warned = warned || (m.find(file.string()) != std::string::npos &&
@@ -855,13 +866,13 @@ private slots:
         QCOMPARE(cache.info().hydroFrequencies, std::int64_t(0));
         // The header alone (first 100 bytes of a database): also set aside or sound.
         cache = Cache::open(dir.path / "other.sqlite");
-        cache.storeBlob("motion", "k", Bytes(10, 1));
+        cache.storeBlob("test", "k", Bytes(10, 1));
         cache = Cache::open(dir.path / "unused.sqlite"); // closes other.sqlite
         fs::resize_file(dir.path / "other.sqlite", 100);
         auto again = Cache::open(dir.path / "other.sqlite");
         QVERIFY(again.check().ok());
-        again.storeBlob("motion", "k2", Bytes(10, 1));
-        QVERIFY(again.loadBlob("motion", "k2"));
+        again.storeBlob("test", "k2", Bytes(10, 1));
+        QVERIFY(again.loadBlob("test", "k2"));
     }
     void cachePathResolution()
     {

@@ -1,140 +1,43 @@
-// Crash, cancel and concurrency safety of the cache, with real processes: the helper
-// store_writer_helper (fork/exec) writes frequencies like a panel-method run; the test kills it
-// with SIGKILL mid-run, reopens, finishes, and compares with an uninterrupted run bit for bit;
-// two helpers write one cache at once and both must finish with a sound database.
-#include "store/cache.h"
-#include "store/sqlite_db.h"
-#include "synthetic_hydro.h"
+// Crash, cancel and concurrency safety of the cache, with real processes. The helper
+// store_writer_helper (fork/exec) writes frequencies and blobs like a panel-method run. No wall
+// clock anywhere: a run is killed at a chosen point of its own progress (the N-th call that
+// changes a file, counted by the test-only VFS shim of kill_vfs.h, or right after its K-th
+// row), so every kill lands where it was aimed whatever the machine's speed or load.
+//  - killAtEveryWrite: from the same pre-state each time, the run is killed at EVERY one of its
+//    file-changing calls (schema creation or migration, each row's transaction, the final
+//    checkpoint), also with the interrupted write half done; every time the file reopens sound,
+//    every stored row is bit-identical to the uninterrupted run, and resuming completes it with
+//    identical numbers;
+//  - a run killed after 10 rows resumes, reusing exactly those 10;
+//  - three writers on one file; two processes that find the same damaged file.
+#include "crash_helpers.h"
 
 #include <QtTest>
-
-#include <chrono>
-#include <csignal>
-#include <cstdio>
-#include <fcntl.h>
-#include <fstream>
-#include <sys/wait.h>
-#include <thread>
-#include <unistd.h>
 
 using namespace davit;
 using namespace davit::store;
 using storetest::sameBits;
 namespace fs = std::filesystem;
-
-namespace {
-
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        static int counter = 0;
-        path = fs::temp_directory_path() / ("davit-store-crash-" + std::to_string(::getpid()) +
-                                            "-" + std::to_string(counter++));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
-
-/// A running helper process; stdout goes to a file.
-struct Helper {
-    pid_t pid = -1;
-    fs::path out;
-
-    Helper(const std::vector<std::string>& args, const fs::path& outFile) : out(outFile)
-    {
-        std::vector<std::string> argv = {STORE_HELPER};
-        argv.insert(argv.end(), args.begin(), args.end());
-        pid = ::fork();
-        if (pid == 0) {
-            const int fd = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-            if (fd >= 0) {
-                ::dup2(fd, STDOUT_FILENO);
-                ::close(fd);
-            }
-            std::vector<char*> cargv;
-            for (auto& a : argv)
-                cargv.push_back(a.data());
-            cargv.push_back(nullptr);
-            ::execv(cargv[0], cargv.data());
-            ::_exit(127);
-        }
-    }
-    /// Waits; returns the exit code, or -signal when killed.
-    int wait()
-    {
-        int status = 0;
-        ::waitpid(pid, &status, 0);
-        pid = -1;
-        if (WIFSIGNALED(status))
-            return -WTERMSIG(status);
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1000;
-    }
-    void kill9() { ::kill(pid, SIGKILL); }
-    std::string output() const
-    {
-        std::ifstream in(out);
-        std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        return s;
-    }
-    ~Helper()
-    {
-        if (pid > 0) {
-            ::kill(pid, SIGKILL);
-            ::waitpid(pid, nullptr, 0);
-        }
-    }
-};
-
-/// Rows stored under key, read through a separate read-only connection (as another program
-/// would see them).
-std::int64_t rowsNow(const fs::path& file, const std::string& key)
-{
-    if (!fs::exists(file))
-        return 0;
-    try {
-        OpenOptions o;
-        o.readOnly = true;
-        auto db = Database::open(file, o);
-        auto st = db.prepare("SELECT count(*) FROM hydro_frequency WHERE run_key = ?1");
-        st.bind(1, key);
-        return st.step() ? st.columnInt(0) : 0;
-    } catch (const SqliteError&) {
-        return 0; // schema not created yet
-    }
-}
-
-constexpr int kFreq = 40;
-const std::string kKey = "0123456789abcdef-crash-test";
-
-} // namespace
+using namespace davit::storetest;
 
 class TestStoreCrash : public QObject {
     Q_OBJECT
 private slots:
     void killedRunResumesWithIdenticalNumbers()
     {
+        constexpr int nFreq = 40, killAfter = 10;
         TempDir dir;
-        // Uninterrupted reference run.
         const fs::path ref = dir.path / "ref.sqlite";
-        {
-            Helper h({ref.string(), kKey, std::to_string(kFreq)}, dir.path / "ref.out");
-            QCOMPARE(h.wait(), 0);
-            QCOMPARE(h.output(), std::string("reused 0 computed 40\n"));
-        }
-        // The same run, killed with SIGKILL after at least 10 frequencies.
+        const auto [rcRef, outRef] =
+            runHelper({ref.string(), kKey, std::to_string(nFreq)}, dir.path / "ref.out");
+        QCOMPARE(rcRef, 0);
+        QCOMPARE(outRef, std::string("reused 0 computed 40\n"));
+        // The same run, killed right after its 10th committed row.
         const fs::path file = dir.path / "killed.sqlite";
-        {
-            Helper h({file.string(), kKey, std::to_string(kFreq), "--delay-ms", "30"},
-                     dir.path / "killed.out");
-            const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-            while (rowsNow(file, kKey) < 10 && std::chrono::steady_clock::now() < deadline)
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));
-            h.kill9();
-            QCOMPARE(h.wait(), -SIGKILL);
-        }
-        std::int64_t done = 0;
+        const auto [rcKill, outKill] = runHelper({file.string(), kKey, std::to_string(nFreq),
+                                                  "--die-after-rows", std::to_string(killAfter)},
+                                                 dir.path / "killed.out");
+        QCOMPARE(rcKill, -SIGKILL);
         {
             auto cache = Cache::open(file);
             QVERIFY(!cache.setAsidePath()); // a killed writer leaves a sound file
@@ -142,64 +45,37 @@ private slots:
             const auto info = cache.hydroRun(kKey);
             QVERIFY(info);
             QVERIFY(!info->complete); // completion is marked only at the end
-            done = info->nFrequencies;
-            QVERIFY2(done >= 10 && done < kFreq, qPrintable(QString::number(done)));
+            QCOMPARE(info->nFrequencies, std::int64_t(killAfter));
             const auto run = storetest::syntheticRun(2, 24, 20);
-            for (const auto& f :
-                 cache.loadHydroFrequencies(kKey, storetest::syntheticOmegas(kFreq)))
+            const auto rows = cache.loadHydroFrequencies(kKey, storetest::syntheticOmegas(nFreq));
+            QCOMPARE(rows.size(), std::size_t(killAfter));
+            for (const auto& f : rows)
                 QVERIFY(sameBits(f, storetest::syntheticFrequency(run, f.omega)));
         }
         // Finishing reuses what was committed and computes only the rest.
-        {
-            Helper h({file.string(), kKey, std::to_string(kFreq)}, dir.path / "resume.out");
-            QCOMPARE(h.wait(), 0);
-            QCOMPARE(h.output(), "reused " + std::to_string(done) + " computed " +
-                                     std::to_string(kFreq - done) + "\n");
-        }
+        const auto [rc, resumed] =
+            runHelper({file.string(), kKey, std::to_string(nFreq)}, dir.path / "resume.out");
+        QCOMPARE(rc, 0);
+        QCOMPARE(resumed, std::string("reused 10 computed 30\n"));
         auto a = Cache::open(ref);
         auto b = Cache::open(file);
         const auto da = a.loadHydroDatabase(kKey), db = b.loadHydroDatabase(kKey);
         QVERIFY(da && db);
-        QCOMPARE(db->frequencies.size(), std::size_t(kFreq));
-        for (int i = 0; i < kFreq; ++i)
+        QCOMPARE(db->frequencies.size(), std::size_t(nFreq));
+        for (int i = 0; i < nFreq; ++i)
             QVERIFY(sameBits(da->frequencies[static_cast<std::size_t>(i)],
                              db->frequencies[static_cast<std::size_t>(i)]));
         QVERIFY(b.hydroRun(kKey)->complete);
     }
 
-    void killsAtRandomMomentsNeverCorrupt()
-    {
-        // No delay, large rows (400 field points: ~0.25 MB each): a kill lands inside a
-        // transaction most of the time. Every reopen must be clean and every row whole.
-        TempDir dir;
-        const fs::path file = dir.path / "c.sqlite";
-        const auto run = storetest::syntheticRun(2, 24, 400);
-        int kills = 0;
-        for (int attempt = 0; attempt < 6; ++attempt) {
-            {
-                Helper h({file.string(), kKey, "60", "--points", "400"}, dir.path / "out.txt");
-                std::this_thread::sleep_for(std::chrono::milliseconds(40 + 37 * attempt));
-                h.kill9();
-                const int rc = h.wait();
-                QVERIFY(rc == -SIGKILL || rc == 0);
-                kills += rc == -SIGKILL ? 1 : 0;
-            }
-            auto cache = Cache::open(file);
-            QVERIFY(!cache.setAsidePath());
-            QVERIFY(cache.check().ok());
-            for (const auto& f : cache.loadHydroFrequencies(kKey, storetest::syntheticOmegas(60)))
-                QVERIFY(sameBits(f, storetest::syntheticFrequency(run, f.omega)));
-        }
-        QVERIFY2(kills >= 3, qPrintable(QString("only %1 of 6 runs were killed").arg(kills)));
-    }
-
     void twoWritersAtOnce()
     {
+        // Whatever the interleaving the scheduler picks (the assertions hold for any), three
+        // writers on one file: different runs with blobs, and a third on the SAME run as the
+        // first. The 2 ms pause per row only makes overlapping runs likely; nothing depends on it.
         TempDir dir;
         const fs::path file = dir.path / "shared.sqlite";
         {
-            // Different runs, plus blobs, and a third process on the SAME run as the first.
-            // A 2 ms pause per row keeps the three runs overlapping on a loaded machine.
             Helper a({file.string(), "run-a", "40", "--blobs", "--delay-ms", "2"},
                      dir.path / "a.out");
             Helper b({file.string(), "run-b", "40", "--blobs", "--delay-ms", "2"},
@@ -211,7 +87,7 @@ private slots:
         }
         auto cache = Cache::open(file);
         QVERIFY(!cache.setAsidePath());
-        const auto report = cache.check(); // integrity_check + schema
+        const auto report = cache.check(); // integrity_check, schema, every checksum
         QVERIFY2(report.ok(), report.ok() ? "" : report.problems.front().c_str());
         const auto run = storetest::syntheticRun(2, 24, 20);
         for (const char* key : {"run-a", "run-b"}) {
@@ -219,10 +95,16 @@ private slots:
             QVERIFY(info && info->complete);
             QCOMPARE(info->nFrequencies, std::int64_t(40));
             const auto db = cache.loadHydroDatabase(key);
+            QCOMPARE(db->frequencies.size(), std::size_t(40));
             for (const auto& f : db->frequencies)
                 QVERIFY(sameBits(f, storetest::syntheticFrequency(run, f.omega)));
         }
-        QVERIFY(cache.info().blobs.at(0).count >= 40);
+        const auto omegas = storetest::syntheticOmegas(40);
+        for (const char* key : {"run-a", "run-b"})
+            for (std::size_t i = 0; i < omegas.size(); ++i) {
+                const auto blob = cache.loadBlob(kBlobMotion, storetest::motionKey(key, i));
+                QVERIFY(blob && blob->data == storetest::motionBlob(omegas[i]));
+            }
     }
 
     void twoProcessesFindTheSameDamagedFile()
