@@ -23,11 +23,14 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kUsage =
-    "Usage: davit-cli db SUBCOMMAND [--cache FILE]\n"
+    "Usage: davit-cli db SUBCOMMAND [--cache FILE] [--read-only]\n"
     "\n"
     "The cache holds every panel solution (one row per wave frequency), motion result and\n"
     "polar grid, keyed by a hash of what it depends on. Location: --cache FILE, else\n"
     "$DAVIT_CACHE, else $XDG_CACHE_HOME/davit/cache.sqlite (~/.cache/davit/cache.sqlite).\n"
+    "Every entry carries a checksum: a damaged one is recomputed when it is needed. A cache that\n"
+    "cannot be written (or --read-only) is used read-only: its entries are served, nothing is\n"
+    "stored. A damaged file is moved aside to FILE.corrupt-<time> and replaced.\n"
     "\n"
     "Subcommands:\n"
     "  build STUDY [--omega-e-min W] [--omega-e-max W] [--omega-e-step W] [--quiet]\n"
@@ -45,7 +48,8 @@ constexpr const char* kUsage =
     "                                characters; 'latest' = most recently completed run)\n"
     "  prune --max-age-days N        drop entries not used for N days\n"
     "  prune --max-size-mb N         drop least-recently-used entries until <= N MB\n"
-    "  check                         integrity and schema check (exit 1 on problems)\n"
+    "  check                         integrity, schema and checksum of every entry (exit 1 on\n"
+    "                                problems, or when a damaged file had to be moved aside)\n"
     "  clear                         remove every entry\n"
     "\n"
     "Exit codes: 0 ok, 1 bad input or a failed check, 2 usage error.";
@@ -77,12 +81,22 @@ std::string isoTime(std::int64_t t)
     return buf;
 }
 
-/// --cache FILE, taken out of the arguments by runDb before the subcommand is looked for.
+/// --cache FILE and --read-only, taken out of the arguments by runDb before the subcommand is
+/// looked for.
 std::optional<std::string> g_cacheOption;
+bool g_readOnly = false;
 
 store::Cache openCache()
 {
-    return store::Cache::open(store::resolveCachePath(g_cacheOption));
+    store::CacheOptions o;
+    o.readOnly = g_readOnly;
+    return store::Cache::open(store::resolveCachePath(g_cacheOption), o);
+}
+
+/// "" or " (read-only: REASON)".
+std::string accessNote(const store::Cache& cache)
+{
+    return cache.isReadOnly() ? " (read-only: " + cache.readOnlyReason() + ")" : std::string();
 }
 
 int runBuild(cli::Args& args)
@@ -123,7 +137,7 @@ int runInfo(cli::Args& args)
     args.finish();
     auto cache = openCache();
     const auto info = cache.info();
-    std::printf("cache:     %s\n", info.path.string().c_str());
+    std::printf("cache:     %s%s\n", info.path.string().c_str(), accessNote(cache).c_str());
     std::printf("schema:    version %d\n", info.schemaVersion);
     std::printf("file size: %s (payload %s, free %s)\n", humanBytes(info.fileBytes).c_str(),
                 humanBytes(info.payloadBytes()).c_str(), humanBytes(info.freeBytes).c_str());
@@ -170,10 +184,24 @@ int runExport(cli::Args& args)
     auto cache = openCache();
     const std::string key = cache.resolveHydroKey(positional.front());
     const auto db = cache.loadHydroDatabase(key);
+    const auto run = cache.hydroRun(key);
+    if (!db && run && run->hasRunData)
+        throw InputError("the run data of run " + key.substr(0, 16) + " in " +
+                             cache.path().string() + " is damaged",
+                         key, {},
+                         "recompute the run (davit-cli run or db build with the same inputs "
+                         "replaces it), or drop it with davit-cli db clear");
     if (!db)
         throw InputError("the run " + key.substr(0, 16) + " has no run data yet", key, {},
                          "finish the run first (it was interrupted before its first row)");
-    const auto run = cache.hydroRun(key);
+    if (run && static_cast<std::int64_t>(db->frequencies.size()) != run->nFrequencies)
+        throw InputError("run " + key.substr(0, 16) + " in " + cache.path().string() + " has " +
+                             std::to_string(run->nFrequencies -
+                                            static_cast<std::int64_t>(db->frequencies.size())) +
+                             " damaged frequency rows (named above); the export would lack them",
+                         key, {},
+                         "recompute the run (davit-cli run or db build with the same inputs "
+                         "replaces damaged rows), or drop it with davit-cli db clear");
     const fs::path dir(*out);
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -228,18 +256,28 @@ int runCheck(cli::Args& args)
 {
     args.finish();
     auto cache = openCache();
-    if (cache.setAsidePath())
-        std::printf("the damaged cache file was moved to %s; a fresh cache was created\n",
-                    cache.setAsidePath()->string().c_str());
+    const std::string path = cache.path().string();
     const auto report = cache.check();
+    for (const auto& p : report.problems)
+        std::fprintf(stderr, "%s: %s\n", path.c_str(), p.c_str());
+    if (cache.setAsidePath()) {
+        // The damage was found and dealt with at open; it is still a failed check.
+        std::fprintf(stderr,
+                     "davit-cli: error: the cache %s was damaged (%s): moved it to %s and created "
+                     "a fresh cache\n",
+                     path.c_str(), cache.setAsideReason().c_str(),
+                     cache.setAsidePath()->string().c_str());
+        return 1;
+    }
     if (report.ok()) {
-        std::printf("%s: ok\n", cache.path().string().c_str());
+        std::printf("%s: ok%s\n", path.c_str(), accessNote(cache).c_str());
         return 0;
     }
-    for (const auto& p : report.problems)
-        std::fprintf(stderr, "%s: %s\n", cache.path().string().c_str(), p.c_str());
-    std::fprintf(stderr, "davit-cli db check: %zu problem(s); 'davit-cli db clear' starts afresh\n",
-                 report.problems.size());
+    std::fprintf(stderr,
+                 "davit-cli: error: the cache %s has %zu problem(s) (%" PRId64
+                 " damaged entries, recomputed when needed); 'davit-cli db clear' starts "
+                 "afresh\n",
+                 path.c_str(), report.problems.size(), report.damagedEntries);
     return 1;
 }
 
@@ -257,6 +295,7 @@ int runClear(cli::Args& args)
 int runDb(cli::Args& args)
 {
     g_cacheOption = args.option("--cache");
+    g_readOnly = args.flag("--read-only");
     auto& tokens = args.tokens();
     const auto it = std::find_if(tokens.begin(), tokens.end(),
                                  [](const std::string& t) { return t.empty() || t[0] != '-'; });

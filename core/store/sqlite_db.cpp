@@ -263,8 +263,9 @@ Database Database::open(const std::filesystem::path& path, const OpenOptions& op
     // journal_mode needs a lock on a fresh file; the busy handler does not cover every path
     // of this pragma, so retry a few times before giving up.
     if (!readOnly) {
-        // Takes effect only on a database without tables (a new file); ignored otherwise.
-        if (options.incrementalAutoVacuum)
+        // Takes effect only on a new (empty) file. On an existing one sqlite ignores the value
+        // but still writes the header (a commit at every open): ask only when the file is empty.
+        if (options.incrementalAutoVacuum && db.queryInt("PRAGMA page_count").value_or(0) == 0)
             db.exec("PRAGMA auto_vacuum = INCREMENTAL");
         for (int attempt = 0;; ++attempt) {
             try {

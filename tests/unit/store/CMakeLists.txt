@@ -2,6 +2,9 @@
 # CLI tests (no Qt); it links sqlite3 itself for its test-only VFS shim (kill_vfs.h), which is
 # never part of Davit (davit_store keeps sqlite3 PRIVATE).
 davit_add_test(NAME test_store SOURCES test_store.cpp LIBS davit_store LABELS unit)
+# Checksums, damaged files of tests/data/cache, migration to schema 3, read-only use (issue 15).
+davit_add_test(NAME test_store_integrity SOURCES test_store_integrity.cpp LIBS davit_store
+               LABELS unit)
 
 add_executable(store_writer_helper store_writer_helper.cpp kill_vfs.cpp)
 target_link_libraries(store_writer_helper PRIVATE davit_store SQLite::SQLite3)
@@ -33,5 +36,15 @@ add_test(NAME test_store_cli
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:davit-cli>
                  -DHELPER=$<TARGET_FILE:store_writer_helper>
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_db_work
+                 -DDATA=${PROJECT_SOURCE_DIR}/tests/data/cache
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_db_test.cmake)
 set_tests_properties(test_store_cli PROPERTIES LABELS unit TIMEOUT 120)
+
+# davit-cli run on a damaged and on a read-only cache (script: cache_run_test.cmake).
+add_test(NAME test_store_cli_run
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:davit-cli>
+                 -DHELPER=$<TARGET_FILE:store_writer_helper>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_run_work
+                 -DSTUDY=${PROJECT_SOURCE_DIR}/tests/data/cache/tiny_study/study.davit
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cache_run_test.cmake)
+set_tests_properties(test_store_cli_run PROPERTIES LABELS unit TIMEOUT 240)
