@@ -52,6 +52,8 @@ constexpr const char* kUsage =
     "                                problems, or when a damaged file had to be moved aside)\n"
     "  clear                         remove every entry\n"
     "\n"
+    "--read-only                     open the cache without changing it (info, check, export)\n"
+    "\n"
     "Exit codes: 0 ok, 1 bad input or a failed check, 2 usage error.";
 
 std::string humanBytes(std::int64_t bytes)

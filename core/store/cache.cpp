@@ -378,9 +378,6 @@ void Cache::storeBlob(std::string_view kind, std::string_view key, const Bytes& 
     requireKey(key, "blob");
     DAVIT_REQUIRE(!kind.empty(), "empty blob kind", {}, "e.g. \"motion\", \"polar\"",
                   "name the kind of result");
-    // A blob of a known kind that would not decode is refused here (check() would call it
-    // damaged later).
-    detail::validateBlobPayload(kind, data, detail::blobName(kind, key) + " to be stored");
     if (skipStore())
         return;
     Transaction tx(*m_db);

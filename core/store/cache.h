@@ -190,7 +190,8 @@ public:
     // ---- generic result blobs (motion results, polar grids, ...) ----
     /// Stores (or replaces) one blob in its own transaction. kind: e.g. "motion", "polar".
     /// seconds: what computing the result took (reported when it is reused; 0: unknown).
-    /// Throws InputError when a blob of a kind listed below (kBlobMotion, ...) does not decode.
+    /// The bytes are not decoded here: a blob of a kind listed below (kBlobMotion, ...) that
+    /// does not decode is reported by check(), and its reader (the pipeline) recomputes it.
     void storeBlob(std::string_view kind, std::string_view key, const Bytes& data,
                    std::string_view meta = {}, double seconds = 0.0);
     /// The blob, refreshing its last-used time; nullopt when absent or damaged.

@@ -88,6 +88,10 @@ std::vector<std::int64_t> rowids(Database& db, const char* sql)
 void addChecksums(Database& db)
 {
     db.exec(kSchemaV3);
+    // Each row is rewritten once (sqlite rewrites a whole row to set a column): a pause at the
+    // first open, measured in docs/validation.md (Cache integrity).
+    logInfo("migrating the cache " + db.path().string() +
+            " to schema 3: computing the checksum of every entry (once)");
     std::int64_t bad = 0;
     {
         Statement get(db, "SELECT run_key, omega, ok, data FROM hydro_frequency WHERE rowid = ?1");

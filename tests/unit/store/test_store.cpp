@@ -737,10 +737,15 @@ private slots:
         QVERIFY(info.fileBytes > 0);
         QVERIFY(cache.removeBlob(kindB, "p2"));
         QVERIFY(!cache.removeBlob(kindB, "p2"));
-        // A blob of Davit's own kinds must decode to be stored.
-        QVERIFY_THROWS_EXCEPTION(InputError, cache.storeBlob(kBlobMotion, "m2", a));
-        QVERIFY_THROWS_EXCEPTION(InputError, cache.storeBlob(kBlobPolar, "p3", b));
-        QVERIFY(!cache.loadBlob(kBlobMotion, "m2"));
+        // A blob of Davit's own kinds that does not decode is stored as given (its reader
+        // recomputes it), and check() reports it.
+        QVERIFY(cache.check().ok());
+        cache.storeBlob(kBlobMotion, "m2", a);
+        QCOMPARE(cache.loadBlob(kBlobMotion, "m2")->data, a);
+        const auto report = cache.check();
+        QCOMPARE(report.damagedEntries, std::int64_t(1));
+        QVERIFY2(report.problems.front().find("motion blob m2 is damaged: the cache entry") == 0,
+                 report.problems.front().c_str());
     }
     void pruneByAgeAndSize()
     {
