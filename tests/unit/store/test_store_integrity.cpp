@@ -314,20 +314,48 @@ private slots:
         runData[6] = 0xff; // body count (u32 after magic and version): 255 bodies cannot fit
         HydroDatabase back;
         QVERIFY_THROWS_EXCEPTION(InputError, decodeHydroRunData(runData, "bodies", back));
-        // Every truncation and every single overwritten byte of a row either decodes to the
-        // row's own values or throws InputError; it never crashes (this is what the checksum
-        // stands in front of).
-        for (std::size_t k = 0; k < row.size(); k += 97) {
-            Bytes b = row;
-            b[k] = 0xff;
-            try {
-                const auto d = decodeHydroFrequency(b, "byte");
-                QVERIFY(d.addedMass.allFinite() || !d.ok);
-            } catch (const InputError&) {
+        // Every truncation and every single byte overwritten with 0xff, of a row, of run data,
+        // of motion results and of polar grids, either decodes or throws InputError: it never
+        // crashes, never allocates from a damaged size, and a solved row it returns is finite
+        // (what a damaged byte changes beyond that is what the checksum is for).
+        const auto small = storetest::syntheticRun(1, 2, 1);
+        const std::vector<std::pair<std::string, Bytes>> payloads = {
+            {"row", encodeHydroFrequency(storetest::syntheticFrequency(small, 0.5))},
+            {"run data", encodeHydroRunData(small)},
+            {"motion", storetest::motionBlob(0.5)},
+            {"polar", storetest::polarBlob()}};
+        const auto decode = [](const std::string& kind, const Bytes& b) {
+            if (kind == "row") {
+                const auto d = decodeHydroFrequency(b, kind);
+                return !d.ok || (d.addedMass.allFinite() && d.damping.allFinite() &&
+                                 d.froudeKrylov.allFinite() && d.diffraction.allFinite());
             }
-            QVERIFY_THROWS_EXCEPTION(
-                InputError, decodeHydroFrequency(Bytes(row.begin(), row.begin() + k), "cut"));
+            if (kind == "run data") {
+                HydroDatabase db;
+                decodeHydroRunData(b, kind, db);
+            } else if (kind == "motion") {
+                decodeMotionCells(b, kind);
+            } else {
+                decodePolarGrids(b, kind);
+            }
+            return true;
+        };
+        int refused = 0;
+        for (const auto& [kind, bytes] : payloads) {
+            QVERIFY(decode(kind, bytes));
+            for (std::size_t k = 0; k < bytes.size(); ++k) {
+                Bytes b = bytes;
+                b[k] = 0xff;
+                try {
+                    QVERIFY2(decode(kind, b), (kind + " byte " + std::to_string(k)).c_str());
+                } catch (const InputError&) {
+                    ++refused;
+                }
+                QVERIFY_THROWS_EXCEPTION(InputError,
+                                         decode(kind, Bytes(bytes.begin(), bytes.begin() + k)));
+            }
         }
+        QVERIFY(refused > 0);
     }
 
     // ---- the damaged files (tests/data/cache) ----
