@@ -9,6 +9,9 @@
 // --die-at-write N: SIGKILL at the N-th call that changes a file (kill_vfs.h); --torn: after
 // writing half of it. --count-writes: print "writes W" (the calls of this run, close included).
 // --die-after-rows K: SIGKILL right after the K-th frequency row is committed.
+// With --die-at-write or --count-writes the cache's clock is fixed (CacheOptions::now): sqlite
+// skips rewriting a page whose new content equals the old, so a last-used time that moves to
+// the next second during a run would add a page write and shift every later call.
 // Prints "reused R computed C" on success (exit 0); exit 1 with the error otherwise.
 //
 // Damage (a failing disk, for the regression tests):
@@ -112,7 +115,10 @@ int main(int argc, char** argv)
     try {
         int reused = 0, computed = 0;
         {
-            auto cache = store::Cache::open(cachePath);
+            store::CacheOptions options;
+            if (kill.dieAtCall > 0 || countWrites)
+                options.now = [] { return std::int64_t(1767225600); }; // 2026-01-01T00:00:00Z
+            auto cache = store::Cache::open(cachePath, options);
             const HydroDatabase run = storetest::syntheticRun(2, 24, nPoints);
             cache.beginHydroRun(key, "helper run");
             cache.storeHydroRunData(key, run);
