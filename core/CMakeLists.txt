@@ -3,8 +3,8 @@
 # Each module is a static library davit_<module>; davit_core is the static library that
 # aggregates them for the applications. Module dependency direction (docs/dev/ARCHITECTURE.md):
 #   base <- mesh <- hydro <- motion;  base <- seaway;  motion, seaway <- ops;  base <- store;
-#   all <- study
-set(DAVIT_CORE_MODULES base mesh hydro motion seaway ops store study)
+#   base, mesh, hydro, motion, seaway <- timedomain;  all <- study
+set(DAVIT_CORE_MODULES base mesh hydro motion seaway ops store timedomain study)
 set(_present)
 foreach(m IN LISTS DAVIT_CORE_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)

@@ -1,0 +1,9 @@
+# Time-domain tests (core/timedomain). The panel-method bodies of td_test_bodies.h take a few
+# seconds per process.
+davit_add_test(NAME test_retardation SOURCES test_retardation.cpp
+               LIBS davit_timedomain davit_hydro LABELS unit)
+davit_add_test(NAME test_cummins SOURCES test_cummins.cpp
+               LIBS davit_timedomain davit_hydro LABELS unit)
+# Six one-hour records of the box barge (about half a minute).
+davit_add_test(NAME test_td_linear_limit SOURCES test_linear_limit.cpp
+               LIBS davit_timedomain davit_hydro LABELS unit TIMEOUT 600)
