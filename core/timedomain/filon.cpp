@@ -8,29 +8,21 @@ namespace davit {
 void addFilonWeights(const std::vector<double>& x, double s, bool cosine, std::vector<double>& w)
 {
     for (std::size_t k = 0; k + 1 < x.size(); ++k) {
-        const double a = x[k], b = x[k + 1], h = b - a;
-        if (std::abs(s) * h < 1e-4) {
-            // Trapezoid on a piece far shorter than the period.
-            const double ca = cosine ? std::cos(s * a) : std::sin(s * a);
-            const double cb = cosine ? std::cos(s * b) : std::sin(s * b);
-            w[k] += 0.5 * h * ca;
-            w[k + 1] += 0.5 * h * cb;
-            continue;
-        }
-        const double sa = std::sin(s * a), sb = std::sin(s * b);
-        const double ca = std::cos(s * a), cb = std::cos(s * b);
-        const double mid = 0.5 * s * (a + b), half = std::sin(0.5 * s * h);
-        const double s2h = s * s * h;
+        const double h = x[k + 1] - x[k], m = 0.5 * (x[k] + x[k + 1]);
+        const double q = 0.5 * s * h, q2 = q * q;
+        // C0 = ∫cos(su) du = h sin(q)/q,  S1 = ∫u sin(su) du = (h²/2q²)(sin q − q cos q), over
+        // |u| <= h/2; series where the closed forms would cancel.
+        const double c0 = std::abs(q) < 1e-4 ? h * (1.0 - q2 / 6.0) : h * std::sin(q) / q;
+        const double s1 = std::abs(q) < 0.1
+                              ? 0.5 * h * h * q * (1.0 / 3.0 - q2 / 30.0 + q2 * q2 / 840.0)
+                              : 0.5 * h * h * (std::sin(q) - q * std::cos(q)) / q2;
+        const double sm = std::sin(s * m), cm = std::cos(s * m);
         if (cosine) {
-            // (fb sb − fa sa)/s + (fb − fa)(−2 sin(mid) half)/(s² h)
-            const double d = -2.0 * std::sin(mid) * half / s2h;
-            w[k] += -sa / s - d;
-            w[k + 1] += sb / s + d;
+            w[k] += 0.5 * cm * c0 + sm * s1 / h;
+            w[k + 1] += 0.5 * cm * c0 - sm * s1 / h;
         } else {
-            // (fa ca − fb cb)/s + (fb − fa)(2 cos(mid) half)/(s² h)
-            const double d = 2.0 * std::cos(mid) * half / s2h;
-            w[k] += ca / s - d;
-            w[k + 1] += -cb / s + d;
+            w[k] += 0.5 * sm * c0 - cm * s1 / h;
+            w[k + 1] += 0.5 * sm * c0 + cm * s1 / h;
         }
     }
 }

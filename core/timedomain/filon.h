@@ -2,11 +2,10 @@
 // Exact integrals of a piecewise-linear function against cos(s x) and sin(s x) (Filon's idea
 // with linear instead of quadratic pieces): for f linear between nodes x_0 < x_1 < ... < x_{n-1},
 //     ∫_{x_0}^{x_{n-1}} f(x) cos(s x) dx = Σ_k wc_k(s) f_k,   ∫ f(x) sin(s x) dx = Σ_k ws_k(s) f_k.
-// On one piece [a, b] (h = b − a) with end values fa, fb:
-//     ∫ f cos(sx) = (fb sin sb − fa sin sa)/s + (fb − fa)(cos sb − cos sa)/(h s²)
-//     ∫ f sin(sx) = (fa cos sa − fb cos sb)/s + (fb − fa)(sin sb − sin sa)/(h s²)
-// evaluated with cos sb − cos sa = −2 sin(s(a+b)/2) sin(sh/2) (and the like) so that small s h
-// does not cancel; s h < 1e-4 uses the trapezoid rule (error O((sh)²) relative, < 1e-8).
+// On one piece [a, b] (h = b − a, midpoint m, u = x − m, q = s h/2) with f = f̄ + f' u:
+//     ∫ f cos(sx) dx = f̄ cos(sm) C0 − f' sin(sm) S1,   ∫ f sin(sx) dx = f̄ sin(sm) C0 + f' cos(sm) S1,
+//     C0 = ∫ cos(su) du = h sin q / q,   S1 = ∫ u sin(su) du = (h²/2q²)(sin q − q cos q),
+// with the Taylor series of C0 and S1 for small q (no cancellation at any s h).
 // The weights are exact for any s, so the transforms of retardation functions do not alias
 // at long times the way a trapezoid sum does: the only error is that of the linear interpolant.
 

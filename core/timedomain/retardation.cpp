@@ -48,10 +48,84 @@ double tailExponent(const RadiationTable& t, int i, const RetardationOptions& o,
     return p;
 }
 
+/// The tail B_n [(1 + c) x^p − c x^{p+2}], x = ω_n/ω.
+double tailValue(double bn, double x, double p, double c)
+{
+    return bn * ((1.0 + c) * std::pow(x, p) - c * std::pow(x, p + 2.0));
+}
+
 double median(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
+}
+
+/// Tail exponents p_ij chosen so that Ogilvie's A_ij at the last frequency equals the table's:
+/// ω_n (A∞ − A(ω_n)) = ∫₀^{T_res} K(t) sin(ω_n t) dt, linear in the node values of B, so with
+/// G_q = Σ_k ws_k(ω_n) W(q, k) the condition is one equation in p (monotonic), solved by
+/// bisection in [1.05, 40]. Pairs with a negligible B(ω_n) keep the log-slope exponent.
+void fitTailToKramersKronig(const RadiationTable& t, const std::vector<double>& nodes,
+                            const Eigen::MatrixXd& w, RetardationFunctions& r)
+{
+    const std::size_t n = t.omegas.size(), nNodes = nodes.size();
+    const int m = t.nModes();
+    const Eigen::Index nT = w.cols();
+    const double wn = t.omegas.back();
+    std::vector<double> times(static_cast<std::size_t>(nT)), ws(static_cast<std::size_t>(nT), 0.0);
+    for (Eigen::Index k = 0; k < nT; ++k)
+        times[std::size_t(k)] = double(k) * r.timeStep;
+    addFilonWeights(times, wn, false, ws);
+    const Eigen::VectorXd g = w * Eigen::Map<const Eigen::VectorXd>(ws.data(), nT);
+    Eigen::VectorXd peak = Eigen::VectorXd::Zero(m);
+    for (const Eigen::MatrixXd& b : t.damping)
+        peak = peak.cwiseMax(b.diagonal().cwiseAbs());
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j) {
+            const double bn = t.damping.back()(i, j);
+            if (!(std::abs(bn) > 1e-6 * std::sqrt(peak(i) * peak(j))))
+                continue;
+            double sData = 0.0;
+            for (std::size_t q = 1; q <= n; ++q)
+                sData += g(Eigen::Index(q)) * t.damping[q - 1](i, j);
+            const double target = wn * (t.addedMassInfinity(i, j) - t.addedMass.back()(i, j));
+            auto f = [&](double p) {
+                double tail = 0.0;
+                for (std::size_t q = n + 1; q < nNodes; ++q)
+                    tail += g(Eigen::Index(q)) * std::pow(wn / nodes[q], p);
+                return (2.0 / kPi) * (sData + bn * tail) - target;
+            };
+            double lo = 1.05, hi = 40.0, flo = f(lo), fhi = f(hi);
+            if (flo * fhi > 0.0) {
+                // No single power: the two-term tail (1 + c)(ω_n/ν)^p − c(ω_n/ν)^{p+2} with the
+                // log-slope p, c linear in the condition (a tail that may change sign).
+                const double p = r.tailExponent(i, j);
+                double t1 = 0.0, t2 = 0.0;
+                for (std::size_t q = n + 1; q < nNodes; ++q) {
+                    const double x = wn / nodes[q];
+                    t1 += g(Eigen::Index(q)) * std::pow(x, p);
+                    t2 += g(Eigen::Index(q)) * (std::pow(x, p) - std::pow(x, p + 2.0));
+                }
+                const double c = (target * kPi / 2.0 - sData - bn * t1) / (bn * t2);
+                if (std::isfinite(c))
+                    r.tailCorrection(i, j) = c;
+                if (i == j)
+                    r.warnings.push_back(
+                        "mode " + std::to_string(i + 1) +
+                        ": no damping tail B ~ ω^-p (1.05 <= p <= 40) meets the Kramers-Kronig "
+                        "relation with A(∞) at ω_n = " + num(wn) +
+                        " rad/s; a two-term tail was used: extend the frequency grid or check "
+                        "A(∞)");
+                continue;
+            }
+            for (int it = 0; it < 60; ++it) {
+                const double mid = 0.5 * (lo + hi), fm = f(mid);
+                if (fm * flo > 0.0)
+                    lo = mid, flo = fm;
+                else
+                    hi = mid;
+            }
+            r.tailExponent(i, j) = 0.5 * (lo + hi);
+        }
 }
 
 } // namespace
@@ -130,45 +204,29 @@ RetardationFunctions computeRetardation(const RadiationTable& table,
     const std::size_t n = table.omegas.size();
     const double wn = table.omegas.back();
 
-    // Tail exponents.
+    // Tail exponents from the log slope of B_ii (the fallback, and the model without A∞).
     Eigen::VectorXd p(m);
+    std::vector<bool> slopeWarn(std::size_t(m), false);
     for (int i = 0; i < m; ++i) {
         bool clamped = false, positive = true;
         p(i) = tailExponent(table, i, o, clamped, positive);
-        if (clamped || !positive)
-            r.warnings.push_back("mode " + std::to_string(i + 1) + ": damping tail exponent " +
-                                 (positive ? "clamped to " + num(p(i))
-                                           : "set to " + num(p(i)) + " (B ≤ 0 at the last "
-                                                                     "frequencies)") +
-                                 ": the grid may end before B has decayed (ω_n = " + num(wn) +
-                                 " rad/s)");
+        slopeWarn[std::size_t(i)] = clamped || !positive;
     }
     r.tailExponent.resize(m, m);
     for (int i = 0; i < m; ++i)
         for (int j = 0; j < m; ++j)
             r.tailExponent(i, j) = 0.5 * (p(i) + p(j));
+    r.tailCorrection = Eigen::MatrixXd::Zero(m, m);
 
-    // Nodes: 0, the grid, the tail.
+    // Nodes: 0, the grid, the tail up to ω_c = 10 ω_n.
     std::vector<double> nodes{0.0};
     nodes.insert(nodes.end(), table.omegas.begin(), table.omegas.end());
-    const double wc = std::min(10.0 * wn, wn * std::pow(1e3, 1.0 / p.minCoeff()));
+    const double wc = 10.0 * wn;
     const double hLast = table.omegas[n - 1] - table.omegas[n - 2];
-    const double h = std::max(hLast, (wc - wn) / 400.0);
-    const int nTail = static_cast<int>(std::ceil((wc - wn) / h));
+    const int nTail = static_cast<int>(std::ceil((wc - wn) / std::max(hLast, (wc - wn) / 400.0)));
     for (int k = 1; k <= nTail; ++k)
         nodes.push_back(wn + (wc - wn) * k / nTail);
-    std::vector<Eigen::MatrixXd> values;
-    values.reserve(nodes.size());
-    values.push_back(Eigen::MatrixXd::Zero(m, m));
-    values.insert(values.end(), table.damping.begin(), table.damping.end());
-    for (int k = 1; k <= nTail; ++k) {
-        const double w = nodes[n + std::size_t(k)];
-        Eigen::MatrixXd b(m, m);
-        for (int i = 0; i < m; ++i)
-            for (int j = 0; j < m; ++j)
-                b(i, j) = table.damping.back()(i, j) * std::pow(wn / w, r.tailExponent(i, j));
-        values.push_back(std::move(b));
-    }
+    const std::size_t nNodes = nodes.size();
 
     std::vector<double> spacing;
     for (std::size_t k = 1; k < n; ++k)
@@ -180,15 +238,42 @@ RetardationFunctions computeRetardation(const RadiationTable& table,
     DAVIT_REQUIRE(nT >= 3, "retardation time step too large for the memory length",
                   num(r.timeStep) + " s", "< " + num(tMax / 2) + " s");
 
+    // W(q, k): cosine weights of node q at time t_k, so that K(t_k) = (2/π) Σ_q W B(ν_q).
+    Eigen::MatrixXd w = Eigen::MatrixXd::Zero(Eigen::Index(nNodes), nT);
+    {
+        std::vector<double> col(nNodes);
+        for (int k = 0; k < nT; ++k) {
+            std::fill(col.begin(), col.end(), 0.0);
+            addFilonWeights(nodes, k * r.timeStep, true, col);
+            for (std::size_t q = 0; q < nNodes; ++q)
+                w(Eigen::Index(q), k) = col[q];
+        }
+    }
+    if (table.addedMassInfinity.size() > 0)
+        fitTailToKramersKronig(table, nodes, w, r);
+    else
+        for (int i = 0; i < m; ++i)
+            if (slopeWarn[std::size_t(i)])
+                r.warnings.push_back("mode " + std::to_string(i + 1) +
+                                     ": damping tail exponent limited to " + num(p(i)) +
+                                     " (no A(∞) to fit it to): the grid may end before B has "
+                                     "decayed (ω_n = " + num(wn) + " rad/s)");
+
+    // Node values and K.
     std::vector<Eigen::MatrixXd> kernel(std::size_t(nT), Eigen::MatrixXd::Zero(m, m));
-    std::vector<double> w(nodes.size());
-    for (int k = 0; k < nT; ++k) {
-        std::fill(w.begin(), w.end(), 0.0);
-        addFilonWeights(nodes, k * r.timeStep, true, w);
-        Eigen::MatrixXd& kk = kernel[std::size_t(k)];
-        for (std::size_t q = 0; q < nodes.size(); ++q)
-            kk += w[q] * values[q];
-        kk *= 2.0 / kPi;
+    for (std::size_t q = 0; q < nNodes; ++q) {
+        Eigen::MatrixXd b = q == 0 ? Eigen::MatrixXd::Zero(m, m) : Eigen::MatrixXd();
+        if (q >= 1 && q <= n)
+            b = table.damping[q - 1];
+        else if (q > n) {
+            b.resize(m, m);
+            for (int i = 0; i < m; ++i)
+                for (int j = 0; j < m; ++j)
+                    b(i, j) = tailValue(table.damping.back()(i, j), wn / nodes[q],
+                                        r.tailExponent(i, j), r.tailCorrection(i, j));
+        }
+        for (int k = 0; k < nT; ++k)
+            kernel[std::size_t(k)] += (2.0 / kPi) * w(Eigen::Index(q), k) * b;
     }
 
     // Truncation: last time any diagonal exceeds tol × its maximum.
@@ -263,7 +348,8 @@ double tableDamping(const RetardationFunctions& k, int i, int j, double omega)
     if (omega <= 0.0)
         return 0.0;
     if (omega >= w.back())
-        return k.table.damping.back()(i, j) * std::pow(w.back() / omega, k.tailExponent(i, j));
+        return tailValue(k.table.damping.back()(i, j), w.back() / omega, k.tailExponent(i, j),
+                         k.tailCorrection(i, j));
     if (omega <= w.front())
         return k.table.damping.front()(i, j) * omega / w.front();
     const auto it = std::upper_bound(w.begin(), w.end(), omega);

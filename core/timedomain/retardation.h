@@ -12,18 +12,28 @@
 // frequencies, or at speed the encounter-frequency grid of the forward-speed model) is the
 // piecewise-linear interpolant, with B(0) = 0 (radiation damping vanishes at ω -> 0). The cosine
 // transform of that interpolant is computed EXACTLY (filon.h), so K has no aliasing error.
-// Tail beyond the last frequency ω_n: B_ij(ω) = B_ij(ω_n) (ω_n/ω)^p_ij with p_ij = ½(p_i + p_j),
-// p_i = −d ln B_ii / d ln ω least-squares over the last `tailPoints` frequencies, clamped to
-// [tailExponentMin, tailExponentMax] (a warning says when it was clamped or when B_ii is not
-// positive there, in which case p_i = tailExponentMin); it is integrated (piecewise linear on
-// steps of the last grid spacing, at most 400 pieces) up to ω_c, where (ω_n/ω_c)^p = 1e-3, at
-// most 10 ω_n; the part beyond ω_c is dropped (its share of K(0) is below 1e-3 B_n ω_n/(p−1)).
+// Tail beyond the last frequency ω_n, up to ω_c = 10 ω_n (beyond: dropped), piecewise linear
+// on steps of the last grid spacing (at most 400 pieces): B_ij(ω) = B_ij(ω_n) (ω_n/ω)^p_ij.
+//   With A∞ known (the panel method's ω -> ∞ solution), p_ij is chosen so that Ogilvie's A_ij
+//   at ω_n equals the table's A_ij(ω_n): the ω -> ∞ limit says how much damping lies beyond the
+//   grid (Kramers-Kronig: A(ω) − A∞ = (2/π) PV ∫ B(ν)/(ν² − ω²) dν). When no p in [1.05, 40]
+//   does (B_ij changes sign beyond the grid, typical of couplings), the two-term tail
+//   B_ij(ω_n)[(1 + c)(ω_n/ω)^p − c (ω_n/ω)^{p+2}] with the log-slope p and c from the same
+//   condition is used (a warning for diagonal terms). The check at the other frequencies stays
+//   a genuine test of the data.
+//   Without A∞, and for pairs with negligible B(ω_n): p_ij = ½(p_i + p_j), p_i = −d ln B_ii /
+//   d ln ω least-squares over the last `tailPoints` frequencies, limited to
+//   [tailExponentMin, tailExponentMax] (a warning when limited or when B_ii <= 0 there).
 //
 // Truncation ("the memory of the database must be long enough"): K is sampled at t_k = k Δt
 // up to the resolution time T_res = 2π/Δω (Δω = median spacing of the grid: beyond T_res the
 // transform of the interpolant is dominated by its kinks, not by the data). The truncation time
 // T_K is the earliest t after which every diagonal |K_ii(s)| stays below
-// `decayTolerance` × max_s |K_ii(s)| up to T_res; K(t > T_K) = 0. When K_ii has not decayed by
+// `decayTolerance` (default 1e-4) × max_s |K_ii(s)| up to T_res; K(t > T_K) = 0. (1e-2 is
+// too crude: the low-frequency A(ω) depends on the first moment ∫ t K(t) dt of the tail; it
+// cost 7 % of the hemisphere's A33(0.05 rad/s), 1e-3 still 1.8 %, 1e-4 0.3 %.) T_K matters only
+// for K(t) itself and the Ogilvie check: the simulation's memory is the state-space fit of
+// K(iω), which has no truncation. When K_ii has not decayed by
 // T_res, T_K = T_res and a warning asks for a finer frequency grid.
 //
 // A∞: the table's addedMassInfinity (the panel method's ω -> ∞ solution) when present; else the
@@ -57,11 +67,11 @@ RadiationTable radiationTable(const HydroDatabase& db);
 
 struct RetardationOptions {
     double timeStep = 0.0;        ///< s; 0 = π/(10 ω_n) (20 samples per shortest period)
-    double decayTolerance = 0.01; ///< truncation level relative to max |K_ii|
+    double decayTolerance = 1e-4; ///< truncation level relative to max |K_ii|
     double maxTime = 0.0;         ///< s; 0 = T_res; otherwise min(maxTime, T_res)
     int tailPoints = 3;
-    double tailExponentMin = 2.0;
-    double tailExponentMax = 12.0;
+    double tailExponentMin = 1.5;
+    double tailExponentMax = 30.0;
 };
 
 struct RetardationFunctions {
@@ -72,6 +82,7 @@ struct RetardationFunctions {
     double truncationTime = 0.0;             ///< T_K, s
     double resolutionTime = 0.0;             ///< T_res = 2π/Δω, s
     Eigen::MatrixXd tailExponent;            ///< p_ij
+    Eigen::MatrixXd tailCorrection;          ///< c_ij of the two-term tail (0: one power)
     RadiationTable table;                    ///< the input, kept for checks and fits
     std::vector<std::string> warnings;
 

@@ -2,7 +2,10 @@
 // project's panel method (td_test_bodies.h):
 //  - Filon weights exact on linear functions (closed forms);
 //  - Ogilvie / Kramers-Kronig: A(ω) rebuilt from K(t) and A(∞) within 2 % of the panel
-//    method's A(ω) over the grid (issue 21), B(ω) = ∫K cos ωt dt within 2 % of max B;
+//    method's A(ω) over the grid (issue 21; % of max_ω |A_ij|), B(ω) = ∫K cos ωt dt within 2 %
+//    of max B (the transform pair and the truncation), for every entry that is not zero by
+//    symmetry. The damping tail is fitted to the Kramers-Kronig relation at the last
+//    frequency only (retardation.h): the other 59 frequencies are the test.
 //  - vector fitting: each fitted pair within its 1 % target, and the state-space memory force
 //    for a broad-band velocity against the direct convolution with K(t).
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>
@@ -25,8 +28,9 @@ struct OgilvieError {
     double addedMass = 0.0, damping = 0.0;
 };
 
-/// Largest deviation over the grid of the rebuilt A (relative to |A_ij(ω)| when the entry is a
-/// diagonal, else to max_ω |A_ij|) and B (relative to max_ω |B_ij|).
+/// Largest deviation over the grid of the rebuilt A and B, relative to max_ω |A_ij| and
+/// max_ω |B_ij| (the scale of each curve: pointwise ratios are meaningless where a curve
+/// crosses zero, as couplings and the surge added mass of the box at high ω do).
 OgilvieError ogilvieError(const RetardationFunctions& k, int i, int j)
 {
     const RadiationTable& t = k.table;
@@ -39,8 +43,7 @@ OgilvieError ogilvieError(const RetardationFunctions& k, int i, int j)
     for (std::size_t f = 0; f < t.omegas.size(); ++f) {
         const double w = t.omegas[f];
         const double a = ogilvieAddedMass(k, w)(i, j), b = ogilvieDamping(k, w)(i, j);
-        const double aRef = i == j ? std::abs(t.addedMass[f](i, j)) : aMax;
-        e.addedMass = std::max(e.addedMass, std::abs(a - t.addedMass[f](i, j)) / aRef);
+        e.addedMass = std::max(e.addedMass, std::abs(a - t.addedMass[f](i, j)) / aMax);
         e.damping = std::max(e.damping, std::abs(b - t.damping[f](i, j)) / bMax);
     }
     return e;
@@ -91,10 +94,12 @@ private slots:
         for (const auto& w : k.warnings)
             qInfo("  warning: %s", w.c_str());
         QVERIFY(k.addedMassInfinityFromTable);
+        // About its waterline centre a hemisphere has only surge, sway and heave radiation
+        // (every pressure force passes through the centre).
         for (int i : {0, 1, 2}) {
             const OgilvieError e = ogilvieError(k, i, i);
-            qInfo("hemisphere (%d,%d): max |A_ogilvie − A|/A %.4f, max |B_ogilvie − B|/max B %.4f",
-                  i + 1, i + 1, e.addedMass, e.damping);
+            qInfo("hemisphere (%d,%d): max |A_ogilvie − A| %.2f %%, max |B_ogilvie − B| %.2f %%",
+                  i + 1, i + 1, 100 * e.addedMass, 100 * e.damping);
             QVERIFY(e.addedMass < 0.02);
             QVERIFY(e.damping < 0.02);
         }
@@ -108,12 +113,15 @@ private slots:
               k.timeStep);
         for (const auto& w : k.warnings)
             qInfo("  warning: %s", w.c_str());
-        const int pairs[][2] = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5},
-                                {0, 4}, {1, 3}, {1, 5}, {3, 5}, {0, 2}, {2, 4}};
+        // A box symmetric fore-aft and port-starboard couples only surge-pitch and sway-roll.
+        const int pairs[][2] = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {0, 4}, {1, 3}};
         for (const auto& p : pairs) {
             const OgilvieError e = ogilvieError(k, p[0], p[1]);
-            qInfo("box (%d,%d): max A error %.4f, max B error %.4f", p[0] + 1, p[1] + 1,
-                  e.addedMass, e.damping);
+            qInfo("box (%d,%d): max A error %.2f %%, max B error %.2f %%, tail p %.2f c %.3f",
+                  p[0] + 1, p[1] + 1, 100 * e.addedMass, 100 * e.damping,
+                  k.tailExponent(p[0], p[1]), k.tailCorrection(p[0], p[1]));
+            QVERIFY(e.addedMass < 0.02);
+            QVERIFY(e.damping < 0.02);
         }
     }
 };
