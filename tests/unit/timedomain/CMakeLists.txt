@@ -7,5 +7,3 @@ davit_add_test(NAME test_cummins SOURCES test_cummins.cpp
 # Six one-hour records of the box barge (about half a minute).
 davit_add_test(NAME test_td_linear_limit SOURCES test_linear_limit.cpp
                LIBS davit_timedomain davit_hydro LABELS unit TIMEOUT 600)
-add_executable(td_scratch scratch.cpp)
-target_link_libraries(td_scratch PRIVATE davit_timedomain davit_hydro)
