@@ -28,8 +28,7 @@ struct Heeled {
 };
 
 /// The hull heeled by φ and sunk to volume v0 (Newton from the guess dz).
-Heeled sinkToVolume(const PanelMesh& hull, double phi, double v0, double dz,
-                    const GzOptions& o)
+Heeled sinkToVolume(const PanelMesh& hull, double phi, double v0, double dz, const GzOptions& o)
 {
     const Eigen::Matrix3d r = Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()).toRotationMatrix();
     for (int it = 0; it < o.maxIterations; ++it) {
@@ -110,8 +109,7 @@ GzCurve computeGzCurve(const PanelMesh& hull, const Eigen::Vector3d& cog,
         c.sinkage[k] = s.dz;
         if (s.h.closureError > 1e-6)
             c.warnings.push_back("heel " + deg(heels[k]) + ": the clipped hull is not closed " +
-                                 "(volume integrals differ by " +
-                                 std::to_string(s.h.closureError) +
+                                 "(volume integrals differ by " + std::to_string(s.h.closureError) +
                                  "): the GZ there is unreliable; close the deck/transom");
     };
     solveAt(k0, 0.0);

@@ -52,7 +52,8 @@ struct State {
 class System {
 public:
     System(const CumminsModel& m, const ForceFunction& f)
-        : m_model(m), m_force(f), m_memory(m.radiation), m_lu(m.mass + m.radiation.addedMassInfinity)
+        : m_model(m), m_force(f), m_memory(m.radiation),
+          m_lu(m.mass + m.radiation.addedMassInfinity)
     {
         m_f.resize(m.nModes());
         m_mu.resize(m.nModes());
@@ -104,8 +105,7 @@ void CumminsModel::validate() const
 {
     const int n = nModes();
     DAVIT_REQUIRE(n > 0 && n % 6 == 0 && mass.cols() == n, "Cummins model: mass matrix size",
-                  std::to_string(mass.rows()) + " x " + std::to_string(mass.cols()),
-                  "6N x 6N");
+                  std::to_string(mass.rows()) + " x " + std::to_string(mass.cols()), "6N x 6N");
     auto same = [&](const Eigen::MatrixXd& a, const char* what) {
         DAVIT_REQUIRE(a.rows() == n && a.cols() == n && a.allFinite(),
                       std::string("Cummins model: ") + what + " of the wrong size or not finite",
@@ -156,10 +156,10 @@ CumminsResult integrateCummins(const CumminsModel& model, const ForceFunction& f
     DAVIT_REQUIRE(dt > 0.0 && o.duration >= dt && o.outputEvery >= 1,
                   "time-domain step, duration or output interval invalid",
                   "Δt " + num(dt) + " s, T " + num(o.duration) + " s", "0 < Δt <= T");
-    const double wMax = std::max(model.highestNaturalFrequency(), model.radiation.maxPoleMagnitude());
-    DAVIT_REQUIRE(wMax * dt <= 2.5, "time step too large for Runge-Kutta stability",
-                  num(dt) + " s", "<= " + num(2.5 / wMax) + " s (fastest mode " + num(wMax) +
-                                      " rad/s)",
+    const double wMax =
+        std::max(model.highestNaturalFrequency(), model.radiation.maxPoleMagnitude());
+    DAVIT_REQUIRE(wMax * dt <= 2.5, "time step too large for Runge-Kutta stability", num(dt) + " s",
+                  "<= " + num(2.5 / wMax) + " s (fastest mode " + num(wMax) + " rad/s)",
                   "use a smaller time step");
     DAVIT_REQUIRE(o.position.size() == 0 || o.position.size() == n,
                   "initial position of the wrong size", std::to_string(o.position.size()),
@@ -259,7 +259,8 @@ Eigen::MatrixXd stateSpaceConvolution(const RadiationStateSpace& ss,
                 const cd p = mem.pole(k), e = std::exp(p * dt);
                 const double u0 = velocity(i - 1, mem.col[std::size_t(k)]);
                 const double u1 = velocity(i, mem.col[std::size_t(k)]);
-                z(k) = e * z(k) + u0 * (e - 1.0) / p + (u1 - u0) * (e - 1.0 - p * dt) / (p * p * dt);
+                z(k) =
+                    e * z(k) + u0 * (e - 1.0) / p + (u1 - u0) * (e - 1.0 - p * dt) / (p * p * dt);
             }
         for (int k = 0; k < mem.size(); ++k)
             mu(i, mem.row[std::size_t(k)]) += (mem.coef(k) * z(k)).real();

@@ -37,11 +37,11 @@
 namespace davit {
 
 struct RollNonlinearity {
-    int mode = 3;                 ///< index of the roll mode among the 6N (6b + 3)
-    double quadraticDamping = 0;  ///< B_q, N m s²/rad²
-    double cubicDamping = 0;      ///< B_c, N m s³/rad³
+    int mode = 3;                      ///< index of the roll mode among the 6N (6b + 3)
+    double quadraticDamping = 0;       ///< B_q, N m s²/rad²
+    double cubicDamping = 0;           ///< B_c, N m s³/rad³
     std::shared_ptr<const GzCurve> gz; ///< null: linear restoring C_rr φ is kept
-    double weight = 0;            ///< Δg, N (required with a GZ curve)
+    double weight = 0;                 ///< Δg, N (required with a GZ curve)
 };
 
 struct CumminsModel {

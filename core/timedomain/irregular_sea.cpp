@@ -23,7 +23,10 @@ std::string num(double v)
 }
 
 /// Uniform [0, 1) from the top 53 bits (portable, unlike std::uniform_real_distribution).
-double uniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& rng)
+{
+    return double(rng() >> 11) * 0x1.0p-53;
+}
 
 double simpson(const WaveSpectrum& s, double a, double b)
 {
@@ -113,9 +116,10 @@ double IrregularSea::elevation(double t, double x, double y) const
 {
     double eta = 0.0;
     for (const WaveComponent& c : m_components)
-        eta += c.amplitude * std::cos(c.omegaE * t -
-                                      c.wavenumber * (x * std::cos(c.heading) + y * std::sin(c.heading)) +
-                                      c.phase);
+        eta +=
+            c.amplitude *
+            std::cos(c.omegaE * t -
+                     c.wavenumber * (x * std::cos(c.heading) + y * std::sin(c.heading)) + c.phase);
     return eta;
 }
 
@@ -132,8 +136,8 @@ Eigen::MatrixXcd IrregularSea::elevationTransfer(const std::vector<Eigen::Vector
     return h;
 }
 
-Eigen::MatrixXd IrregularSea::realise(const Eigen::MatrixXcd& transfer, double t0, double dt,
-                                      int n, Feedback& feedback) const
+Eigen::MatrixXd IrregularSea::realise(const Eigen::MatrixXcd& transfer, double t0, double dt, int n,
+                                      Feedback& feedback) const
 {
     const Eigen::Index nc = Eigen::Index(m_components.size());
     DAVIT_REQUIRE(transfer.cols() == nc, "irregular sea: transfer matrix has the wrong columns",
@@ -178,8 +182,8 @@ Eigen::MatrixXcd forceTransfer(const IrregularSea& sea, const ForceRao& rao, int
         const Eigen::VectorXcd f = rao(cs[c].omega, cs[c].heading);
         DAVIT_REQUIRE(f.size() == nModes && f.allFinite(),
                       "force RAO returned the wrong size or a non-finite value",
-                      "at ω = " + num(cs[c].omega) + " rad/s, μ = " +
-                          num(radToDeg(cs[c].heading)) + "°",
+                      "at ω = " + num(cs[c].omega) + " rad/s, μ = " + num(radToDeg(cs[c].heading)) +
+                          "°",
                       std::to_string(nModes) + " finite values");
         h.col(Eigen::Index(c)) = f;
     }

@@ -112,7 +112,8 @@ void fitTailToKramersKronig(const RadiationTable& t, const std::vector<double>& 
                     r.warnings.push_back(
                         "mode " + std::to_string(i + 1) +
                         ": no damping tail B ~ ω^-p (1.05 <= p <= 40) meets the Kramers-Kronig "
-                        "relation with A(∞) at ω_n = " + num(wn) +
+                        "relation with A(∞) at ω_n = " +
+                        num(wn) +
                         " rad/s; a two-term tail was used: extend the frequency grid or check "
                         "A(∞)");
                 continue;
@@ -186,8 +187,7 @@ Eigen::MatrixXd RetardationFunctions::at(double t) const
     return (1.0 - f) * kernel[std::size_t(k)] + f * kernel[std::size_t(k + 1)];
 }
 
-RetardationFunctions computeRetardation(const RadiationTable& table,
-                                        const RetardationOptions& o)
+RetardationFunctions computeRetardation(const RadiationTable& table, const RetardationOptions& o)
 {
     table.validate();
     DAVIT_REQUIRE(o.decayTolerance > 0.0 && o.decayTolerance < 1.0,
@@ -257,7 +257,8 @@ RetardationFunctions computeRetardation(const RadiationTable& table,
                 r.warnings.push_back("mode " + std::to_string(i + 1) +
                                      ": damping tail exponent limited to " + num(p(i)) +
                                      " (no A(∞) to fit it to): the grid may end before B has "
-                                     "decayed (ω_n = " + num(wn) + " rad/s)");
+                                     "decayed (ω_n = " +
+                                     num(wn) + " rad/s)");
 
     // Node values and K.
     std::vector<Eigen::MatrixXd> kernel(std::size_t(nT), Eigen::MatrixXd::Zero(m, m));
@@ -292,8 +293,8 @@ RetardationFunctions computeRetardation(const RadiationTable& table,
     }
     const int nKeep = std::min(nT, last + 2);
     if (nKeep == nT)
-        r.warnings.push_back("retardation functions have not decayed to " +
-                             num(o.decayTolerance) + " of their peak within " + num(tMax) +
+        r.warnings.push_back("retardation functions have not decayed to " + num(o.decayTolerance) +
+                             " of their peak within " + num(tMax) +
                              " s (2π/Δω = " + num(r.resolutionTime) +
                              " s): refine the frequency grid for a longer memory");
     kernel.resize(std::size_t(nKeep));

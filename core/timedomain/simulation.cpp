@@ -43,8 +43,8 @@ void checkMatrix(const Eigen::MatrixXd& m, int n, const char* what)
 /// Longest undamped natural period (s) of (M + A∞, C) among modes with positive stiffness.
 double longestNaturalPeriod(const CumminsModel& m)
 {
-    Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> es(m.stiffness,
-                                                      m.mass + m.radiation.addedMassInfinity, false);
+    Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> es(
+        m.stiffness, m.mass + m.radiation.addedMassInfinity, false);
     double wMin = std::numeric_limits<double>::infinity();
     for (Eigen::Index k = 0; k < es.alphas().size(); ++k) {
         const std::complex<double> l = es.alphas()(k) / es.betas()(k);
@@ -135,10 +135,10 @@ TimeDomainResult simulate(const TimeDomainInput& in, Feedback& feedback)
     model.radiation = r.memory;
     model.validate();
 
-    r.statisticsStart = in.transientDuration >= 0.0
-                            ? in.transientDuration
-                            : std::min(0.5 * in.duration,
-                                       in.rampDuration + 3.0 * longestNaturalPeriod(model));
+    r.statisticsStart =
+        in.transientDuration >= 0.0
+            ? in.transientDuration
+            : std::min(0.5 * in.duration, in.rampDuration + 3.0 * longestNaturalPeriod(model));
     DAVIT_REQUIRE(r.statisticsStart < in.duration, "time domain: transient longer than the run",
                   num(r.statisticsStart) + " s", "< " + num(in.duration) + " s");
 

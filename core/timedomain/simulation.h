@@ -63,13 +63,13 @@ struct TimeDomainInput {
     StateSpaceOptions stateSpace;
     std::optional<WaveSpectrum> spectrum; ///< empty = calm water
     IrregularSeaOptions sea;
-    ForceRao excitation;                    ///< required with a spectrum
+    ForceRao excitation; ///< required with a spectrum
     std::vector<Eigen::Vector2d> elevationPoints{Eigen::Vector2d::Zero()}; ///< ship frame, m
-    double duration = 1800.0;               ///< s
-    double timeStep = 0.05;                 ///< s
-    double rampDuration = 30.0;             ///< s (0 = no ramp)
-    double transientDuration = -1.0;        ///< s; < 0 = automatic (see above)
-    Eigen::VectorXd initialPosition;        ///< 6N, empty = 0 (free decay: e.g. a roll angle)
+    double duration = 1800.0;                                              ///< s
+    double timeStep = 0.05;                                                ///< s
+    double rampDuration = 30.0;                                            ///< s (0 = no ramp)
+    double transientDuration = -1.0; ///< s; < 0 = automatic (see above)
+    Eigen::VectorXd initialPosition; ///< 6N, empty = 0 (free decay: e.g. a roll angle)
     Eigen::VectorXd initialVelocity;
     double g = 9.80665;
     /// Limits per mode for the exceedance counts (6N, same units; +∞ = none), empty = none.
@@ -100,12 +100,12 @@ struct TimeDomainTimings {
 };
 
 struct TimeDomainResult {
-    std::vector<double> time;     ///< s
-    Eigen::MatrixXd position;     ///< nT x 6N
-    Eigen::MatrixXd velocity;     ///< nT x 6N
-    Eigen::MatrixXd acceleration; ///< nT x 6N
-    Eigen::MatrixXd elevation;    ///< nT x nPoints (incident wave), m
-    double statisticsStart = 0.0; ///< s
+    std::vector<double> time;                     ///< s
+    Eigen::MatrixXd position;                     ///< nT x 6N
+    Eigen::MatrixXd velocity;                     ///< nT x 6N
+    Eigen::MatrixXd acceleration;                 ///< nT x 6N
+    Eigen::MatrixXd elevation;                    ///< nT x nPoints (incident wave), m
+    double statisticsStart = 0.0;                 ///< s
     std::vector<SeriesStatistics> modeStatistics; ///< of position, per mode
     RetardationFunctions retardation;
     RadiationStateSpace memory;

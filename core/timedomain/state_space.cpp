@@ -180,7 +180,10 @@ double fitError(const RationalKernel& k, const std::vector<double>& w, const std
 
 } // namespace
 
-int RationalKernel::order() const { return realOrder(poles); }
+int RationalKernel::order() const
+{
+    return realOrder(poles);
+}
 
 cd RationalKernel::evaluate(double omega) const
 {
@@ -209,11 +212,12 @@ RationalKernel fitRationalKernel(const std::vector<double>& omegas, const std::v
 {
     DAVIT_REQUIRE(omegas.size() >= 3 && omegas.size() == values.size(),
                   "rational fit needs >= 3 frequencies with one value each",
-                  std::to_string(omegas.size()) + " frequencies, " +
-                      std::to_string(values.size()) + " values");
+                  std::to_string(omegas.size()) + " frequencies, " + std::to_string(values.size()) +
+                      " values");
     DAVIT_REQUIRE(o.minOrder >= 2 && o.maxOrder >= o.minOrder && o.iterations >= 1,
                   "rational fit orders invalid",
-                  std::to_string(o.minOrder) + " .. " + std::to_string(o.maxOrder), "2 <= min <= max");
+                  std::to_string(o.minOrder) + " .. " + std::to_string(o.maxOrder),
+                  "2 <= min <= max");
     for (std::size_t k = 0; k < omegas.size(); ++k)
         DAVIT_REQUIRE(omegas[k] > 0.0 && (k == 0 || omegas[k] > omegas[k - 1]) &&
                           std::isfinite(values[k].real()) && std::isfinite(values[k].imag()),
@@ -287,8 +291,7 @@ double RadiationStateSpace::maxFitError() const
     return m;
 }
 
-RadiationStateSpace fitRadiationStateSpace(const RadiationTable& table,
-                                           const Eigen::MatrixXd& ainf,
+RadiationStateSpace fitRadiationStateSpace(const RadiationTable& table, const Eigen::MatrixXd& ainf,
                                            const StateSpaceOptions& o)
 {
     table.validate();

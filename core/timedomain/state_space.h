@@ -33,10 +33,10 @@
 namespace davit {
 
 struct RationalKernel {
-    std::vector<std::complex<double>> poles;    ///< rad/s, Re < 0; complex ones with Im > 0
-    std::vector<std::complex<double>> residues; ///< same unit as K(t) (N/m per s ...)
-    double fitError = 0.0;                      ///< relative RMS error over the data
-    int order() const;                          ///< real states: real poles + 2 per pair
+    std::vector<std::complex<double>> poles;           ///< rad/s, Re < 0; complex ones with Im > 0
+    std::vector<std::complex<double>> residues;        ///< same unit as K(t) (N/m per s ...)
+    double fitError = 0.0;                             ///< relative RMS error over the data
+    int order() const;                                 ///< real states: real poles + 2 per pair
     std::complex<double> evaluate(double omega) const; ///< K(iω)
     double impulse(double t) const;                    ///< K(t), t >= 0
 };

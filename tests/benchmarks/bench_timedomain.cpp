@@ -77,7 +77,8 @@ PairSetup& pair()
         in.sea.omegaMax = o.omegas.back();
         const HydroDatabase* db = &p.db;
         in.excitation = [db](double omega, double mu) {
-            const ExcitationCoefficients e = interpolateExcitation(*db, findHeading(*db, mu), omega);
+            const ExcitationCoefficients e =
+                interpolateExcitation(*db, findHeading(*db, mu), omega);
             return Eigen::VectorXcd(e.froudeKrylov + e.diffraction);
         };
         in.duration = 1800.0;

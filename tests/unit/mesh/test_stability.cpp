@@ -37,7 +37,8 @@ private slots:
         const double L = 40, B = 10, T = 3, F = 2;
         const PanelMesh box = makeBox(L, B, T, F, 400);
         const Eigen::Vector3d g(0.0, 0.0, 0.0);
-        const GzCurve c = computeGzCurve(box, g, symmetricHeelAngles(degToRad(20.0), degToRad(2.0)));
+        const GzCurve c =
+            computeGzCurve(box, g, symmetricHeelAngles(degToRad(20.0), degToRad(2.0)));
         const double bm = B * B / (12.0 * T), gm = 0.5 * T + bm - T;
         QVERIFY(c.warnings.empty());
         QVERIFY(std::abs(c.volume - L * B * T) < 1e-9 * L * B * T);
@@ -86,8 +87,8 @@ private slots:
         const Hydrostatics h = computeHydrostatics(clipAtWaterline(floating));
         const Eigen::Vector3d g = v.bodyToWater() * v.centreOfGravity;
         const double gm = metacentricHeightT(h, g.z());
-        const std::vector<double> heels{degToRad(-2.0), degToRad(-1.0), 0.0, degToRad(1.0),
-                                        degToRad(2.0), degToRad(30.0)};
+        const std::vector<double> heels{degToRad(-2.0), degToRad(-1.0), 0.0,
+                                        degToRad(1.0),  degToRad(2.0),  degToRad(30.0)};
         double previous = 0.0;
         for (double a : {0.01, 0.1, 0.5, 1.0, 2.0}) {
             const GzCurve s = computeGzCurve(floating, g, {0.0, degToRad(a)});
@@ -126,10 +127,10 @@ private slots:
         QVERIFY(std::abs(c.evaluate(x) - (-0.5 * x * x + 2 * x)) < 1e-12);
         QVERIFY_THROWS_EXCEPTION(InputError, c.evaluate(0.5));
         const PanelMesh box = makeBox(10, 4, 1, 1, 100);
-        QVERIFY_THROWS_EXCEPTION(InputError, computeGzCurve(box, Eigen::Vector3d::Zero(),
-                                                            {0.2, 0.1}));
-        QVERIFY_THROWS_EXCEPTION(InputError, computeGzCurve(box, Eigen::Vector3d::Zero(),
-                                                            {0.0, 1.6}));
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 computeGzCurve(box, Eigen::Vector3d::Zero(), {0.2, 0.1}));
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 computeGzCurve(box, Eigen::Vector3d::Zero(), {0.0, 1.6}));
     }
 };
 

@@ -4,6 +4,6 @@ davit_add_test(NAME test_retardation SOURCES test_retardation.cpp
                LIBS davit_timedomain davit_hydro LABELS unit)
 davit_add_test(NAME test_cummins SOURCES test_cummins.cpp
                LIBS davit_timedomain davit_hydro LABELS unit)
-# Six one-hour records of the box barge (about half a minute).
+# Eight 100-minute records of the box barge (about a minute).
 davit_add_test(NAME test_td_linear_limit SOURCES test_linear_limit.cpp
                LIBS davit_timedomain davit_hydro LABELS unit TIMEOUT 600)

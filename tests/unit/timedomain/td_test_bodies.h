@@ -66,8 +66,7 @@ inline const SolvedBody& boxBody()
         std::vector<double> headings;
         for (int k = 0; k < 24; ++k)
             headings.push_back(k * kPi / 12.0);
-        return solveBody(makeBox(20.0, 8.0, 2.5, 2.0, 500), uniformOmegas(0.05, 3.0, 60),
-                         headings);
+        return solveBody(makeBox(20.0, 8.0, 2.5, 2.0, 500), uniformOmegas(0.05, 3.0, 60), headings);
     }();
     return s;
 }

@@ -19,8 +19,8 @@ struct BoxVessel {
 inline BoxVessel boxVessel()
 {
     const SolvedBody& s = boxBody();
-    const MassProperties mp = massFromDisplacement(s.hydrostatics, kRho, 0.0, 0.35 * 8.0,
-                                                   0.25 * 20.0, 0.25 * 20.0);
+    const MassProperties mp =
+        massFromDisplacement(s.hydrostatics, kRho, 0.0, 0.35 * 8.0, 0.25 * 20.0, 0.25 * 20.0);
     BoxVessel v;
     v.mass = rigidBodyMassMatrix(mp);
     v.stiffness = hydrostaticStiffness(s.hydrostatics, mp, kRho, kG);

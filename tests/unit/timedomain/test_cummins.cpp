@@ -8,8 +8,8 @@
 //    half cycle follows Δφ = (4/3)(B_q/I) φ̄² (energy balance, see the test);
 //  - step-size and input errors.
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>
-#include "td_test_models.h"
 #include "base/units.h"
+#include "td_test_models.h"
 #endif
 #include "base/error.h"
 #include "motion/coefficients.h"
@@ -96,8 +96,8 @@ private slots:
               int(ss.entries.size()), ss.nComplexStates(), 100 * ss.maxFitError(),
               ss.maxPoleMagnitude());
         for (const auto& e : ss.entries)
-            qInfo("  pair (%d,%d): order %d, error %.3f %%", e.row + 1, e.col + 1,
-                  e.kernel.order(), 100 * e.kernel.fitError);
+            qInfo("  pair (%d,%d): order %d, error %.3f %%", e.row + 1, e.col + 1, e.kernel.order(),
+                  100 * e.kernel.fitError);
         QVERIFY(ss.maxFitError() < 0.01);
         const double dt = 0.05;
         const int nT = 3000;
@@ -159,8 +159,7 @@ private slots:
               "undamped %.4f s (%.3f %%); ζ time domain %.4f, frequency domain %.4f (%.2f %%); "
               "T_K %.1f s, %d states",
               np.roll, td, tn, 100 * (tn / np.roll - 1), zetaTd, zetaFd,
-              100 * (zetaTd / zetaFd - 1), r.retardation.truncationTime,
-              r.memory.nComplexStates());
+              100 * (zetaTd / zetaFd - 1), r.retardation.truncationTime, r.memory.nComplexStates());
         // Period: 1 % (issue 21). Damping: the decay is not one exponential when B(ω) varies
         // across the resonance; the linear model's ζ at ω_φ within 5 % of itself.
         QVERIFY(std::abs(tn / np.roll - 1) < 0.01);

@@ -12,8 +12,8 @@
 // are random), so this is an upper bound. The test prints it and requires 3 of it to be below
 // the 3 % tolerance (so that a correct model cannot fail by chance, and a wrong one can).
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>
-#include "td_test_models.h"
 #include "base/units.h"
+#include "td_test_models.h"
 #endif
 #include "motion/coefficients.h"
 #include "seaway/moments.h"
@@ -32,8 +32,9 @@ private slots:
         const HydroDatabase& db = test::boxBody().db;
         const test::BoxVessel v = test::boxVessel();
         const NaturalPeriods np = naturalPeriods(db, 0, v.mass, v.stiffness);
-        // 10 % of critical extra linear roll damping (issue: "with linear damping").
-        const double b44 = 0.10 * 2.0 * std::sqrt(v.stiffness(3, 3) * np.rollInertia);
+        // 15 % of critical extra linear roll damping (issue: "with linear damping"): a roll peak
+        // broad enough (B_eff ~ 0.4 rad/s) for the statistical bound below.
+        const double b44 = 0.15 * 2.0 * std::sqrt(v.stiffness(3, 3) * np.rollInertia);
         const double heading = degToRad(120.0); // bow-quartering: heave, roll and pitch
         const int ih = findHeading(db, heading);
         const WaveSpectrum spectrum = WaveSpectrum::bretschneider(0.5, 7.0);
@@ -85,11 +86,11 @@ private slots:
             const ExcitationCoefficients e = interpolateExcitation(db, findHeading(db, mu), omega);
             return Eigen::VectorXcd(e.froudeKrylov + e.diffraction);
         };
-        in.duration = 3800.0;
+        in.duration = 6200.0;
         in.timeStep = 0.1;
         in.rampDuration = 30.0;
         in.transientDuration = 200.0;
-        const int nSeeds = 6;
+        const int nSeeds = 8;
         std::vector<double> sum2(6, 0.0);
         for (int seed = 1; seed <= nSeeds; ++seed) {
             in.sea.seed = std::uint64_t(seed);

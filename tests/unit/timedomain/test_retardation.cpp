@@ -9,8 +9,8 @@
 //  - vector fitting: each fitted pair within its 1 % target, and the state-space memory force
 //    for a broad-band velocity against the direct convolution with K(t).
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>
-#include "td_test_bodies.h"
 #include "base/units.h"
+#include "td_test_bodies.h"
 #endif
 #include "timedomain/filon.h"
 #include "timedomain/retardation.h"
