@@ -50,8 +50,13 @@ Heeled sinkToVolume(const PanelMesh& hull, double phi, double v0, double dz, con
 
 } // namespace
 
-double GzCurve::evaluate(double phi) const
+namespace {
+
+/// Value (derivative = false) or slope of the Hermite interpolant at phi.
+double hermite(const GzCurve& c, double phi, bool derivative)
 {
+    const auto& heel = c.heel;
+    const auto& gz = c.gz;
     const std::size_t n = heel.size();
     DAVIT_REQUIRE(n >= 2 && phi >= heel.front() - 1e-12 && phi <= heel.back() + 1e-12,
                   "heel angle outside the GZ table", deg(phi),
@@ -60,6 +65,8 @@ double GzCurve::evaluate(double phi) const
     std::size_t k = std::size_t(std::upper_bound(heel.begin(), heel.end(), phi) - heel.begin());
     k = std::clamp<std::size_t>(k, 1, n - 1) - 1;
     auto slope = [&](std::size_t i) {
+        if (heel[i] == 0.0 && std::isfinite(c.uprightSlope))
+            return c.uprightSlope;
         if (i == 0)
             return (gz[1] - gz[0]) / (heel[1] - heel[0]);
         if (i == n - 1)
@@ -71,8 +78,23 @@ double GzCurve::evaluate(double phi) const
     };
     const double h = heel[k + 1] - heel[k], t = (phi - heel[k]) / h;
     const double t2 = t * t, t3 = t2 * t;
+    if (derivative)
+        return ((6 * t2 - 6 * t) * gz[k] + (-6 * t2 + 6 * t) * gz[k + 1]) / h +
+               (3 * t2 - 4 * t + 1) * slope(k) + (3 * t2 - 2 * t) * slope(k + 1);
     return (2 * t3 - 3 * t2 + 1) * gz[k] + (t3 - 2 * t2 + t) * h * slope(k) +
            (-2 * t3 + 3 * t2) * gz[k + 1] + (t3 - t2) * h * slope(k + 1);
+}
+
+} // namespace
+
+double GzCurve::evaluate(double phi) const
+{
+    return hermite(*this, phi, false);
+}
+
+double GzCurve::derivative(double phi) const
+{
+    return hermite(*this, phi, true);
 }
 
 GzCurve computeGzCurve(const PanelMesh& hull, const Eigen::Vector3d& cog,
@@ -90,7 +112,9 @@ GzCurve computeGzCurve(const PanelMesh& hull, const Eigen::Vector3d& cog,
     GzCurve c;
     c.centreOfGravity = cog;
     c.heel = heels;
-    c.volume = computeHydrostatics(clipAtWaterline(closed)).volume;
+    const Hydrostatics upright = computeHydrostatics(clipAtWaterline(closed));
+    c.volume = upright.volume;
+    c.uprightSlope = metacentricHeightT(upright, cog.z());
     DAVIT_REQUIRE(c.volume > 0.0, "GZ curve: the hull displaces no volume at z = 0",
                   std::to_string(c.volume) + " m³", "> 0", "position the hull at its draft");
     // March outwards from the angle nearest upright so each Newton start is close.

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,11 +38,17 @@ struct GzCurve {
     std::vector<double> sinkage; ///< dz applied at each angle, m (negative = deeper)
     double volume = 0.0;         ///< V₀, m³
     Eigen::Vector3d centreOfGravity = Eigen::Vector3d::Zero(); ///< G, body axes, m
+    /// dGZ/dφ at φ = 0, m/rad: the upright GM_T = z_B + BM_T − z_G (mesh/hydrostatics.h),
+    /// used as the interpolant's slope at the node φ = 0 (the three-point slope there would be
+    /// off by O(Δφ²) relative, 3e-4 for 1° steps). NaN: none (table without φ = 0).
+    double uprightSlope = std::numeric_limits<double>::quiet_NaN();
     std::vector<std::string> warnings;
 
     /// GZ(φ) by piecewise-cubic Hermite interpolation with the slopes of the three-point
     /// formula (C¹; exact for quadratics). Throws InputError outside the table.
     double evaluate(double phi) const;
+    /// dGZ/dφ of the same interpolant (m/rad). Throws InputError outside the table.
+    double derivative(double phi) const;
     double minHeel() const { return heel.front(); }
     double maxHeel() const { return heel.back(); }
 };

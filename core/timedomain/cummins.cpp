@@ -74,7 +74,7 @@ public:
             const double phi = s.x(r.mode), w = s.v(r.mode);
             double moment = r.quadraticDamping * w * std::abs(w) + r.cubicDamping * w * w * w;
             if (r.gz)
-                moment += r.weight * r.gz->evaluate(phi) - m_model.stiffness(r.mode, r.mode) * phi;
+                moment += r.weight * (r.gz->evaluate(phi) - r.gz->derivative(0.0) * phi);
             rhs(r.mode) -= moment;
         }
         d.x = s.v;

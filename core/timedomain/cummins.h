@@ -10,9 +10,11 @@
 // linear viscous roll), C the total linear restoring (hydrostatic + gravity + external +
 // coupling stiffness), F the excitation (and any other force, a callback). For each listed
 // roll mode r (6b + 3) the nonlinear roll terms are
-//   f_roll,r = B_q φ̇|φ̇| + B_c φ̇³ + [Δg GZ(φ) − C_rr φ]   (the last bracket only with a GZ curve:
-//   the linear restoring C_rr φ of C is replaced by the hull's righting moment Δg GZ(φ),
-//   mesh/stability.h; Δg = ρ g ∇ in N, GZ in m).
+//   f_roll,r = B_q φ̇|φ̇| + B_c φ̇³ + Δg [GZ(φ) − GZ'(0) φ]   (the last term only with a GZ
+//   curve, mesh/stability.h; Δg = ρ g ∇ in N, GZ in m): the nonlinear part of the hull's
+//   righting moment. C_rr keeps the linear restoring, which for a hull in equilibrium is
+//   ρg∇ GM_T = Δg GZ'(0) (the same hull's hydrostatics), so the roll restoring becomes
+//   Δg GZ(φ) plus whatever external or coupling roll stiffness C_rr also holds.
 // The roll moment about the study x axis is the body's roll moment only for placement yaw 0
 // (or π with a symmetric hull): the caller says which modes carry a GZ curve.
 //

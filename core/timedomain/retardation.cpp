@@ -129,6 +129,36 @@ void fitTailToKramersKronig(const RadiationTable& t, const std::vector<double>& 
         }
 }
 
+/// Keeps K up to the last time any diagonal exceeds tol × its peak (see the header).
+void truncate(std::vector<Eigen::MatrixXd>& kernel, double tol, double tMax,
+              RetardationFunctions& r)
+{
+    const int nT = static_cast<int>(kernel.size());
+    const int m = static_cast<int>(kernel.front().rows());
+    int last = 0;
+    for (int i = 0; i < m; ++i) {
+        double peak = 0.0;
+        for (const auto& kk : kernel)
+            peak = std::max(peak, std::abs(kk(i, i)));
+        if (peak <= 0.0)
+            continue;
+        for (int k = nT - 1; k >= 0; --k)
+            if (std::abs(kernel[std::size_t(k)](i, i)) > tol * peak) {
+                last = std::max(last, k);
+                break;
+            }
+    }
+    const int nKeep = std::min(nT, last + 2);
+    if (nKeep == nT)
+        r.warnings.push_back("retardation functions have not decayed to " + num(tol) +
+                             " of their peak within " + num(tMax) +
+                             " s (2π/Δω = " + num(r.resolutionTime) +
+                             " s): refine the frequency grid for a longer memory");
+    kernel.resize(std::size_t(nKeep));
+    r.kernel = std::move(kernel);
+    r.truncationTime = (nKeep - 1) * r.timeStep;
+}
+
 } // namespace
 
 void RadiationTable::validate() const
@@ -277,29 +307,7 @@ RetardationFunctions computeRetardation(const RadiationTable& table, const Retar
             kernel[std::size_t(k)] += (2.0 / kPi) * w(Eigen::Index(q), k) * b;
     }
 
-    // Truncation: last time any diagonal exceeds tol × its maximum.
-    int last = 0;
-    for (int i = 0; i < m; ++i) {
-        double peak = 0.0;
-        for (const auto& kk : kernel)
-            peak = std::max(peak, std::abs(kk(i, i)));
-        if (peak <= 0.0)
-            continue;
-        for (int k = nT - 1; k >= 0; --k)
-            if (std::abs(kernel[std::size_t(k)](i, i)) > o.decayTolerance * peak) {
-                last = std::max(last, k);
-                break;
-            }
-    }
-    const int nKeep = std::min(nT, last + 2);
-    if (nKeep == nT)
-        r.warnings.push_back("retardation functions have not decayed to " + num(o.decayTolerance) +
-                             " of their peak within " + num(tMax) +
-                             " s (2π/Δω = " + num(r.resolutionTime) +
-                             " s): refine the frequency grid for a longer memory");
-    kernel.resize(std::size_t(nKeep));
-    r.kernel = std::move(kernel);
-    r.truncationTime = (nKeep - 1) * r.timeStep;
+    truncate(kernel, o.decayTolerance, tMax, r);
 
     if (table.addedMassInfinity.size() > 0) {
         r.addedMassInfinity = table.addedMassInfinity;

@@ -54,6 +54,38 @@ double longestNaturalPeriod(const CumminsModel& m)
     return std::isfinite(wMin) ? 2.0 * kPi / wMin : 0.0;
 }
 
+/// M, B_lin, C and the nonlinear roll terms of the bodies and couplings (no memory yet).
+CumminsModel assembleModel(const TimeDomainInput& in)
+{
+    const int n = in.nModes();
+    CumminsModel model;
+    model.mass = Eigen::MatrixXd::Zero(n, n);
+    model.stiffness = Eigen::MatrixXd::Zero(n, n);
+    model.damping = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t b = 0; b < in.bodies.size(); ++b) {
+        const TimeDomainBody& body = in.bodies[b];
+        const Eigen::Index o = 6 * Eigen::Index(b);
+        model.mass.block<6, 6>(o, o) = body.mass;
+        model.stiffness.block<6, 6>(o, o) = body.stiffness;
+        model.damping.block<6, 6>(o, o) = body.externalDamping;
+        model.damping(o + 3, o + 3) += body.linearRollDamping;
+        if (body.quadraticRollDamping > 0.0 || body.cubicRollDamping > 0.0 || body.gz) {
+            RollNonlinearity roll;
+            roll.mode = int(o) + 3;
+            roll.quadraticDamping = body.quadraticRollDamping;
+            roll.cubicDamping = body.cubicRollDamping;
+            roll.gz = body.gz;
+            roll.weight = body.displacement * in.g;
+            model.roll.push_back(roll);
+        }
+    }
+    if (in.couplingStiffness.size())
+        model.stiffness += in.couplingStiffness;
+    if (in.couplingDamping.size())
+        model.damping += in.couplingDamping;
+    return model;
+}
+
 } // namespace
 
 SeriesStatistics seriesStatistics(const double* x, int n, double dt, double limit)
@@ -107,31 +139,7 @@ TimeDomainResult simulate(const TimeDomainInput& in, Feedback& feedback)
     feedback.progress(0.05);
     feedback.checkCancelled();
 
-    CumminsModel model;
-    model.mass = Eigen::MatrixXd::Zero(n, n);
-    model.stiffness = Eigen::MatrixXd::Zero(n, n);
-    model.damping = Eigen::MatrixXd::Zero(n, n);
-    for (std::size_t b = 0; b < in.bodies.size(); ++b) {
-        const TimeDomainBody& body = in.bodies[b];
-        const Eigen::Index o = 6 * Eigen::Index(b);
-        model.mass.block<6, 6>(o, o) = body.mass;
-        model.stiffness.block<6, 6>(o, o) = body.stiffness;
-        model.damping.block<6, 6>(o, o) = body.externalDamping;
-        model.damping(o + 3, o + 3) += body.linearRollDamping;
-        if (body.quadraticRollDamping > 0.0 || body.cubicRollDamping > 0.0 || body.gz) {
-            RollNonlinearity roll;
-            roll.mode = int(o) + 3;
-            roll.quadraticDamping = body.quadraticRollDamping;
-            roll.cubicDamping = body.cubicRollDamping;
-            roll.gz = body.gz;
-            roll.weight = body.displacement * in.g;
-            model.roll.push_back(roll);
-        }
-    }
-    if (in.couplingStiffness.size())
-        model.stiffness += in.couplingStiffness;
-    if (in.couplingDamping.size())
-        model.damping += in.couplingDamping;
+    CumminsModel model = assembleModel(in);
     model.radiation = r.memory;
     model.validate();
 

@@ -42,6 +42,7 @@ private slots:
         const double bm = B * B / (12.0 * T), gm = 0.5 * T + bm - T;
         QVERIFY(c.warnings.empty());
         QVERIFY(std::abs(c.volume - L * B * T) < 1e-9 * L * B * T);
+        QVERIFY(std::abs(c.uprightSlope - gm) < 1e-9);
         double worst = 0.0;
         for (std::size_t k = 0; k < c.heel.size(); ++k) {
             const double phi = c.heel[k];
@@ -126,6 +127,11 @@ private slots:
         const double x = 0.13;
         QVERIFY(std::abs(c.evaluate(x) - (-0.5 * x * x + 2 * x)) < 1e-12);
         QVERIFY_THROWS_EXCEPTION(InputError, c.evaluate(0.5));
+        // The derivative of the same interpolant: exact for the quadratic too.
+        QVERIFY(std::abs(c.derivative(x) - (-x + 2)) < 1e-12);
+        // A given upright slope replaces the three-point one at φ = 0.
+        c.uprightSlope = 2.5;
+        QVERIFY(std::abs(c.derivative(0.0) - 2.5) < 1e-15);
         const PanelMesh box = makeBox(10, 4, 1, 1, 100);
         QVERIFY_THROWS_EXCEPTION(InputError,
                                  computeGzCurve(box, Eigen::Vector3d::Zero(), {0.2, 0.1}));

@@ -7,3 +7,5 @@ davit_add_test(NAME test_cummins SOURCES test_cummins.cpp
 # Eight 100-minute records of the box barge (about a minute).
 davit_add_test(NAME test_td_linear_limit SOURCES test_linear_limit.cpp
                LIBS davit_timedomain davit_hydro LABELS unit TIMEOUT 600)
+davit_add_test(NAME test_irregular_sea SOURCES test_irregular_sea.cpp
+               LIBS davit_timedomain LABELS unit)

@@ -6,12 +6,14 @@
 //    within 1 %, and the damping ratio of the linear frequency-domain model at ω_φ;
 //  - quadratic damping alone (constant added mass, no memory): the amplitude decrement per
 //    half cycle follows Δφ = (4/3)(B_q/I) φ̄² (energy balance, see the test);
+//  - the hull's GZ curve as restoring: the hardening of a wall-sided box (Duffing);
 //  - step-size and input errors.
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>
 #include "base/units.h"
 #include "td_test_models.h"
 #endif
 #include "base/error.h"
+#include "mesh/stability.h"
 #include "motion/coefficients.h"
 #include "timedomain/cummins.h"
 
@@ -219,6 +221,55 @@ private slots:
               100 * (c(1) / expected - 1));
         QVERIFY(std::abs(c(1) / expected - 1) < 0.03);
         QVERIFY(std::abs(c(0)) * a(0, 0) < 0.05 * d(0));
+    }
+
+    void gzRestoringHardensLikeTheWallSidedDuffing()
+    {
+        // The box's own GZ curve (mesh/stability.h, wall-sided to 26.6°) as roll restoring,
+        // constant added mass A(ω_φ), no memory, no damping: roll from 10° (and, as the linear
+        // check, from 0.5°). Δg GZ = Δg sin φ (GM + ½ BM tan² φ) = C44 φ (1 + ε φ² + O(φ⁴)),
+        // ε = (½BM − GM/6)/GM, so the free oscillation is Duffing's, with the frequency
+        // ω = ω₀ (1 + (3/8) ε a² + O(a⁴)) at amplitude a (Lindstedt-Poincaré; e.g. Nayfeh &
+        // Mook, Nonlinear Oscillations, §4.1). At 10° the shift is 1.2 %, the O(a⁴) terms
+        // ~3e-4 of the period: tolerance 10 % of the predicted shift. At 0.5° the period is
+        // the linear one, T₀ = 2π sqrt(I_eff/C44), within 1e-4.
+        const test::BoxVessel v = test::boxVessel();
+        const test::SolvedBody& s = test::boxBody();
+        const NaturalPeriods np = naturalPeriods(s.db, 0, v.mass, v.stiffness);
+        const double wn = 2 * kPi / np.roll;
+        CumminsModel m;
+        m.mass = v.mass;
+        m.stiffness = v.stiffness;
+        m.damping = Eigen::MatrixXd::Zero(6, 6);
+        m.radiation.nModes = 6;
+        m.radiation.addedMassInfinity = interpolateRadiation(s.db, wn).addedMass;
+        RollNonlinearity roll;
+        roll.gz = std::make_shared<GzCurve>(computeGzCurve(
+            s.hull, Eigen::Vector3d::Zero(), symmetricHeelAngles(degToRad(20.0), degToRad(1.0))));
+        roll.weight = v.displacement * test::kG;
+        m.roll = {roll};
+        const double iEff = effectiveRollInertia(s.db, 0, v.mass, wn);
+        const double t0 = 2 * kPi * std::sqrt(iEff / v.stiffness(3, 3));
+        const double gm = v.stiffness(3, 3) / roll.weight, bm = 8.0 * 8.0 / (12.0 * 2.5);
+        const double eps = (0.5 * bm - gm / 6.0) / gm;
+        NullFeedback fb;
+        CumminsOptions o;
+        o.timeStep = t0 / 400.0;
+        o.duration = 6 * t0;
+        double measured[2] = {0, 0};
+        const double amp[2] = {degToRad(10.0), degToRad(0.5)};
+        for (int c = 0; c < 2; ++c) {
+            o.position = Eigen::VectorXd::Zero(6);
+            o.position(3) = amp[c];
+            measured[c] = zeroCrossingPeriod(integrateCummins(m, {}, o, fb), 3, 5);
+        }
+        const double predicted = t0 / (1.0 + 3.0 / 8.0 * eps * amp[0] * amp[0]);
+        qInfo("GZ restoring: T0 %.4f s (GM %.4f m, ε %.3f); at 10° %.4f s, Duffing %.4f s "
+              "(shift %.3f %% vs %.3f %%); at 0.5° %.4f s",
+              t0, gm, eps, measured[0], predicted, 100 * (1 - measured[0] / t0),
+              100 * (1 - predicted / t0), measured[1]);
+        QVERIFY(std::abs((t0 - measured[0]) / (t0 - predicted) - 1) < 0.10);
+        QVERIFY(std::abs(measured[1] / t0 - 1) < 1e-4);
     }
 
     void rejectsBadInput()
