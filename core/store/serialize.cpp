@@ -77,6 +77,13 @@ void validateSolvedRow(const HydroFrequencyResult& f, const std::string& what)
     requireFinite(f.diffraction, "the diffraction force", what);
     requireFinite(f.radiatedElevation, "the radiated elevation", what);
     requireFinite(f.diffractedElevation, "the diffracted elevation", what);
+    const Eigen::Index nw = static_cast<Eigen::Index>(f.scattering.waves.size());
+    if (nw > 0) {
+        requireShape(f.scattering.potential, n, nw, "the scattering potential", what);
+        requireShape(f.scattering.fieldPotential, np, nw, "the scattering field potential", what);
+        requireFinite(f.scattering.potential, "the scattering potential", what);
+        requireFinite(f.scattering.fieldPotential, "the scattering field potential", what);
+    }
 }
 } // namespace
 

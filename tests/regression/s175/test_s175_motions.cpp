@@ -8,6 +8,7 @@
 #include "mesh/generators.h"
 #include "mesh/hydrostatics.h"
 #include "mesh/lid.h"
+#include "motion/forward_speed.h"
 #include "motion/motion_system.h"
 #include "motion/roll_damping.h"
 
@@ -82,6 +83,27 @@ private slots:
         o.rho = kRho;
         o.g = kG;
         o.computeLimits = true;
+        // Encounter-frequency scattering (forward_speed.h) for every wave frequency the tests
+        // use (the RAO list, the VERES frequencies, the roll scan) at speeds up to 20 kn.
+        std::vector<double> waves;
+        for (double w = 0.2; w <= 1.2 + 1e-9; w += 0.05)
+            waves.push_back(w);
+        for (double x = 0.2; x <= 0.6 + 1e-9; x += 0.002)
+            waves.push_back(x);
+        {
+            std::ifstream in(std::string(DAVIT_TEST_DATA) + "/motion/s175_published_veres.csv");
+            std::string line;
+            while (std::getline(in, line))
+                if (!line.empty() && line[0] != '#' && line[0] != 's') {
+                    std::stringstream ss(line);
+                    std::string cell;
+                    for (int c = 0; c < 4 && std::getline(ss, cell, ','); ++c)
+                        if (c == 3)
+                            waves.push_back(std::stod(cell));
+                }
+        }
+        useScatteringPlan(o, std::make_shared<const ScatteringPlan>(
+                                 planScattering(omegas, o.headings, waves, knotsToMs(20.0), kG)));
         NullFeedback fb;
         m_headings = o.headings;
         m_db = solveHydro({HydroBody{"S175", body.mesh, Eigen::Vector3d::Zero(), 0.0}}, o, fb);

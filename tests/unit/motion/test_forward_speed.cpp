@@ -461,6 +461,8 @@ private slots:
         r.addedMass = Eigen::MatrixXd::Identity(6, 6);
         r.damping = Eigen::MatrixXd::Zero(6, 6);
         r.froudeKrylov = r.diffraction = Eigen::MatrixXcd::Zero(6, 2);
+        r.radiatedElevation = Eigen::MatrixXcd::Zero(2, 6); // two field points
+        r.diffractedElevation = Eigen::MatrixXcd::Zero(2, 2);
         r.scattering.waves = {{0.25, 0.8}, {kPi, 1.3}, {4.0, 0.2}};
         r.scattering.potential = Eigen::MatrixXcd::Random(6, 3);
         r.scattering.fieldPotential = Eigen::MatrixXcd::Random(2, 3);
