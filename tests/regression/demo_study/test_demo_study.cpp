@@ -1,6 +1,7 @@
 // The demo study end to end (issue 8: polar CSVs with every speed x heading cell, finite, in the
 // stated units; issue 9: a second run with the same cache solves no panel problem and gives
-// identical results; changing only the sea state solves no panel problem either).
+// identical results; changing only the sea state solves no panel problem either; issue 16:
+// the interaction results at speed are physically plausible).
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -120,6 +121,58 @@ private slots:
         const auto rollBeam = roll.value({0.0, 90.0});
         QVERIFY(rollBeam > 0);
         QVERIFY(roll.value({0.0, 180.0}) < 1e-6 * rollBeam);
+    }
+    void interactionAtSpeedIsPlausible()
+    {
+        // Issue 16: with the scattering at the encounter frequency the pair at speed behaves as
+        // the reference paper describes (../shared/notes/reference-paper-findings.md); before,
+        // following-sea cells at 10-12 kn showed 21-26° of boat roll and 14-17 m of relative
+        // lateral displacement from one wave frequency answered at ω_e ≈ 0.1 rad/s.
+        const QString polar = m_dir.filePath(QStringLiteral("run1/polar/"));
+        const auto roll = readCsv(polar + QStringLiteral("boat_roll_interaction.csv"));
+        const auto latI =
+            readCsv(polar + QStringLiteral("relative_lateral_displacement_interaction.csv"));
+        const auto latA =
+            readCsv(polar + QStringLiteral("relative_lateral_displacement_alone.csv"));
+        QCOMPARE(roll.size(), 13 * 24);
+        for (int kn = 8; kn <= 12; ++kn) {
+            // (1) Following sector |μ| <= 30° vs beam seas from the boat's side (boat on
+            // starboard: μ = 90°, waves from starboard) at the same speed. Following seas meet
+            // the boat at a low ω_e (far below its 2.6 rad/s roll resonance) with the wave
+            // slope mostly along the ship (roll excitation ∝ sin μ small), while beam seas from
+            // its own side excite roll fully: the following sector must roll less. The paper
+            // finds following seas the best heading.
+            double following = 0.0;
+            for (double mu : {0.0, 15.0, 30.0, 330.0, 345.0})
+                following = std::max(following, roll.value({double(kn), mu}));
+            const double beam = roll.value({double(kn), 90.0});
+            QVERIFY2(
+                following < beam,
+                qPrintable(
+                    QString("%1 kn: following %2° vs beam %3°").arg(kn).arg(following).arg(beam)));
+            // (2) Relative lateral displacement: the ship's reflection can at most double the
+            // wave at its side (standing wave at a reflecting wall) and the boat is held
+            // relative to the ship by its lines; the gap resonance adds, but potential flow
+            // cannot make it an order of magnitude. Required: at most 3 x the no-interaction
+            // maximum at the same speed (the earlier method gave 13 x).
+            double maxI = 0.0, maxA = 0.0;
+            for (int h = 0; h < 24; ++h) {
+                maxI = std::max(maxI, latI.value({double(kn), 15.0 * h}));
+                maxA = std::max(maxA, latA.value({double(kn), 15.0 * h}));
+            }
+            QVERIFY2(maxI <= 3.0 * maxA,
+                     qPrintable(QString("%1 kn: %2 m vs %3 m alone").arg(kn).arg(maxI).arg(maxA)));
+        }
+        // (3) The largest boat roll at the highest speed (12 kn) lies in the head-sea half
+        // (90° < μ < 270°): the encounter period approaches the boat's 2.4 s roll period there,
+        // as the paper finds.
+        double best = -1.0, at = 0.0;
+        for (int h = 0; h < 24; ++h)
+            if (roll.value({12.0, 15.0 * h}) > best) {
+                best = roll.value({12.0, 15.0 * h});
+                at = 15.0 * h;
+            }
+        QVERIFY2(at > 90.0 && at < 270.0, qPrintable(QString::number(at)));
     }
     void secondRunComesFromTheCache()
     {
