@@ -49,6 +49,10 @@ Identities solvePair(const StudySetup& setup, const std::vector<double>& omegas)
     HydroOptions options = setup.hydroOptions(true, true);
     options.omegas = omegas;
     options.computeLimits = false;
+    // The identities are those of the zero-speed problem: no encounter-frequency scattering
+    // (tests/unit/motion/test_forward_speed covers it).
+    options.scatteringWaves = nullptr;
+    options.scatteringWavesZero.clear();
     NullFeedback fb;
     const HydroDatabase db = solveHydro(setup.pairBodies(), options, fb);
     Identities id;
