@@ -17,8 +17,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -455,36 +458,61 @@ CellMotions solveCells(const MotionSystem& base, const Study& study, const SeaCo
     const bool hasField = !base.hydro->fieldPoints.empty();
     const auto spectrum = [&](double w) { return sea.spectrum.density(w); };
     int done = 0;
-    bool cancelled = false;
+    std::atomic<bool> stop{false}; // cancelled, or a cell failed: the other threads skip
+    // No exception may leave the parallel region (std::terminate): the first one is kept, with
+    // the cell it came from, and rethrown after the loop.
+    std::exception_ptr failure;
+    std::string failedCell;
 #pragma omp parallel for collapse(2) schedule(dynamic)
     for (int is = 0; is < ns; ++is)
         for (int ih = 0; ih < nh; ++ih) {
-            if (cancelled)
+            if (stop.load(std::memory_order_relaxed))
                 continue;
-            MotionSystem sys = base;
-            // Two sweeps so that coupled bodies see each other's linearised damping.
-            for (int sweep = 0; sweep < (sys.bodies.size() > 1 ? 2 : 1); ++sweep)
-                for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
-                    if (sys.bodies[static_cast<std::size_t>(b)].viscousDamping)
-                        linearizeRollDamping(sys, b, study.speeds[static_cast<std::size_t>(is)], ih,
-                                             study.omegas, spectrum);
-            for (int iw = 0; iw < nw; ++iw) {
-                const std::size_t c = (static_cast<std::size_t>(is) * nh + ih) * nw + iw;
-                const MotionSolution m =
-                    solveMotions(sys, study.speeds[static_cast<std::size_t>(is)], ih,
-                                 study.omegas[static_cast<std::size_t>(iw)]);
-                out.xi[c] = m.xi;
-                if (hasField)
-                    out.elevation[c] = freeSurfaceElevation(sys, m, 0).total();
+            const double speed = study.speeds[static_cast<std::size_t>(is)];
+            double omega = 0.0;
+            try {
+                MotionSystem sys = base;
+                // Two sweeps so that coupled bodies see each other's linearised damping.
+                for (int sweep = 0; sweep < (sys.bodies.size() > 1 ? 2 : 1); ++sweep)
+                    for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
+                        if (sys.bodies[static_cast<std::size_t>(b)].viscousDamping)
+                            linearizeRollDamping(sys, b, speed, ih, study.omegas, spectrum);
+                for (int iw = 0; iw < nw; ++iw) {
+                    const std::size_t c = (static_cast<std::size_t>(is) * nh + ih) * nw + iw;
+                    omega = study.omegas[static_cast<std::size_t>(iw)];
+                    const MotionSolution m = solveMotions(sys, speed, ih, omega);
+                    out.xi[c] = m.xi;
+                    if (hasField)
+                        out.elevation[c] = freeSurfaceElevation(sys, m, 0).total();
+                }
+            } catch (...) {
+#pragma omp critical(davit_pipeline_failure)
+                if (!failure) {
+                    failure = std::current_exception();
+                    char buf[128];
+                    std::snprintf(buf, sizeof buf, "%.4g kn, μ = %.4g°, ω = %.4g rad/s",
+                                  msToKnots(speed),
+                                  radToDeg(study.headings[static_cast<std::size_t>(ih)]), omega);
+                    failedCell = buf;
+                }
+                stop = true;
             }
 #pragma omp critical(davit_pipeline_progress)
             {
                 ++done;
                 feedback.progress(progressFrom + (progressTo - progressFrom) * done / (ns * nh));
                 if (feedback.isCancelled())
-                    cancelled = true;
+                    stop = true;
             }
         }
+    if (failure) {
+        try {
+            std::rethrow_exception(failure);
+        } catch (const NumericalError& e) {
+            throw NumericalError("the motions failed at " + failedCell + ": " + e.problem(),
+                                 e.value(), e.limit(), e.fix());
+        }
+    }
     feedback.checkCancelled();
     return out;
 }

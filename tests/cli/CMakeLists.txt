@@ -2,3 +2,11 @@
 davit_add_test(NAME test_cli_shell SOURCES test_cli_shell.cpp LIBS Qt6::Core LABELS unit)
 target_compile_definitions(test_cli_shell PRIVATE DAVIT_CLI="$<TARGET_FILE:davit-cli>")
 add_dependencies(test_cli_shell davit-cli)
+# A following-sea cell at ω_e = 0 (issue 15, item 1): clean error without restraints, finite
+# values with them (script: omega_e_zero_test.cmake).
+add_test(NAME test_cli_omega_e_zero
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:davit-cli>
+                 -DDATA=${PROJECT_SOURCE_DIR}/tests/data/study/omega_e_zero
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/omega_e_zero_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/omega_e_zero_test.cmake)
+set_tests_properties(test_cli_omega_e_zero PROPERTIES LABELS unit TIMEOUT 300)
