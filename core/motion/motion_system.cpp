@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <cstdio>
 
 namespace davit {
 
@@ -129,15 +130,16 @@ MotionSolution solveMotions(const MotionSystem& sys, double speed, int heading, 
     // A free mode without restoring (surge, sway, yaw) at ω_e -> 0 makes the matrix singular:
     // check the conditioning rather than trusting the LU.
     const double rcond = lu.rcond();
-    if (!(rcond > 1e-14))
-        throw NumericalError("the equations of motion are singular",
-                             "ω = " + std::to_string(omega) +
-                                 " rad/s, ω_e = " + std::to_string(eq.omegaE) + " rad/s, rcond " +
-                                 std::to_string(rcond),
-                             "> 1e-14",
+    if (!(rcond > 1e-14)) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "ω = %.6g rad/s, ω_e = %.3g rad/s, reciprocal condition %.2g", omega,
+                      eq.omegaE, rcond);
+        throw NumericalError("the equations of motion are singular", buf, "> 1e-14",
                              "modes without restoring (surge, sway, yaw) need the restraints of "
                              "the vessel file (external_stiffness, alongside_stiffness) near "
                              "ω_e = 0 (following seas at the wave speed)");
+    }
     s.xi = lu.solve(rhs);
     if (following)
         s.xi = s.xi.conjugate();

@@ -490,7 +490,10 @@ CellMotions solveCells(const MotionSystem& base, const Study& study, const SeaCo
                 if (!failure) {
                     failure = std::current_exception();
                     char buf[128];
-                    std::snprintf(buf, sizeof buf, "%.4g kn, μ = %.4g°, ω = %.4g rad/s",
+                    // ω = 0: the failure came from the roll-damping linearisation (every ω).
+                    std::snprintf(buf, sizeof buf,
+                                  omega > 0.0 ? "%.4g kn, μ = %.4g°, ω = %.4g rad/s"
+                                              : "%.4g kn, μ = %.4g°",
                                   msToKnots(speed),
                                   radToDeg(study.headings[static_cast<std::size_t>(ih)]), omega);
                     failedCell = buf;
