@@ -92,7 +92,8 @@ MotionEquations assembleMotions(const MotionSystem& sys, double speed, int headi
     for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b) {
         const MotionBody& body = sys.bodies[static_cast<std::size_t>(b)];
         eq.mass.block<6, 6>(6 * b, 6 * b) = body.mass;
-        eq.stiffness.block<6, 6>(6 * b, 6 * b) = body.stiffness + body.externalStiffness;
+        eq.stiffness.block<6, 6>(6 * b, 6 * b) =
+            body.stiffness + body.externalStiffness + speed * speed * body.liftStiffness;
         extra.block<6, 6>(6 * b, 6 * b) = body.externalDamping;
         if (body.viscousDamping)
             extra.block<6, 6>(6 * b, 6 * b) +=
@@ -147,12 +148,14 @@ MotionSolution solveMotions(const MotionSystem& sys, double speed, int heading, 
         throw NumericalError("the motion solution is not finite",
                              "ω = " + std::to_string(omega) + " rad/s");
     // Restraint-governed: for sway or yaw of some body the restraint stiffness (external and
-    // coupling, i.e. the total minus the hydrostatic part) exceeds the inertia ω_e² (M + A).
+    // coupling, i.e. the total minus the hydrostatic and the appendage lift part) exceeds the
+    // inertia ω_e² (M + A).
     for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
         for (int j : {1, 5}) {
             const int i = 6 * b + j;
-            const double restraint =
-                eq.stiffness(i, i) - sys.bodies[static_cast<std::size_t>(b)].stiffness(j, j);
+            const MotionBody& body = sys.bodies[static_cast<std::size_t>(b)];
+            const double restraint = eq.stiffness(i, i) - body.stiffness(j, j) -
+                                     speed * speed * body.liftStiffness(j, j);
             if (std::abs(restraint) > w * w * std::abs(eq.mass(i, i) + eq.addedMass(i, i)))
                 s.restraintGoverned = true;
         }

@@ -43,6 +43,9 @@ struct MotionBody {
     Matrix6d stiffness = Matrix6d::Zero(); ///< hydrostatic + gravity restoring
     Matrix6d externalStiffness = Matrix6d::Zero();
     Matrix6d externalDamping = Matrix6d::Zero();
+    /// Appendage lift stiffness per U² (roll_damping.h appendageLiftStiffness, study axes):
+    /// U² liftStiffness joins the stiffness at speed U. Not symmetric; zero at U = 0.
+    Matrix6d liftStiffness = Matrix6d::Zero();
     double length = 0.0; ///< m, for the Froude number check (0: no check)
     /// Roll velocity amplitude (rad/s) at which amplitude-dependent damping is linearised:
     /// ω_φ φa for regular waves; sqrt(9π/8) σ_φ̇ after statistical linearisation.

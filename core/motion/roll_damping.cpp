@@ -4,6 +4,8 @@
 #include "base/units.h"
 #include "motion/rigid_body.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
 
@@ -151,20 +153,45 @@ double helmboldLiftSlope(double aspectRatio)
     return 2.0 * kPi * aspectRatio / (2.0 + std::sqrt(aspectRatio * aspectRatio + 4.0));
 }
 
-Matrix6d foilDamping(const Foil& foil, bool lateral, double speed, double rho)
+namespace {
+
+/// Lifting normal of a foil (rudder/skeg: y; fin: z turned by its dihedral about x).
+Eigen::Vector3d foilNormal(const Foil& foil, bool lateral)
+{
+    return lateral ? Eigen::Vector3d::UnitY()
+                   : Eigen::Vector3d(0.0, -std::sin(foil.dihedral), std::cos(foil.dihedral));
+}
+
+/// ½ ρ A C_Lα of a foil (N per (m/s)² per radian), Helmbold's slope at Λ = 2 span²/area.
+double foilLiftFactor(const Foil& foil, double rho)
 {
     DAVIT_REQUIRE(foil.area > 0.0 && foil.span > 0.0, "foil area and span must be > 0",
                   std::to_string(foil.area) + " m², " + std::to_string(foil.span) + " m");
+    const double ar = 2.0 * foil.span * foil.span / foil.area;
+    return 0.5 * rho * foil.area * helmboldLiftSlope(ar);
+}
+
+} // namespace
+
+Matrix6d foilDamping(const Foil& foil, bool lateral, double speed, double rho)
+{
+    const double factor = foilLiftFactor(foil, rho);
     const double u = std::abs(speed);
     if (u == 0.0)
         return Matrix6d::Zero();
-    const double ar = 2.0 * foil.span * foil.span / foil.area;
-    const double clAlpha = helmboldLiftSlope(ar);
-    const Eigen::Vector3d n =
-        lateral ? Eigen::Vector3d::UnitY()
-                : Eigen::Vector3d(0.0, -std::sin(foil.dihedral), std::cos(foil.dihedral));
+    const Eigen::Matrix<double, 1, 6> nj =
+        foilNormal(foil, lateral).transpose() * pointTransfer(foil.position);
+    return u * factor * nj.transpose() * nj;
+}
+
+Matrix6d foilLiftStiffness(const Foil& foil, bool lateral, double rho)
+{
+    const double factor = foilLiftFactor(foil, rho);
+    const Eigen::Vector3d n = foilNormal(foil, lateral);
     const Eigen::Matrix<double, 1, 6> nj = n.transpose() * pointTransfer(foil.position);
-    return 0.5 * rho * u * foil.area * clAlpha * nj.transpose() * nj;
+    Eigen::Matrix<double, 1, 6> angle = Eigen::Matrix<double, 1, 6>::Zero();
+    angle.tail<3>() = Eigen::Vector3d::UnitX().cross(n).transpose();
+    return -factor * nj.transpose() * angle;
 }
 
 Matrix6d appendageDamping(const Appendages& a, double speed, double rho)
@@ -177,6 +204,18 @@ Matrix6d appendageDamping(const Appendages& a, double speed, double rho)
     for (const Foil& f : a.fins)
         b += foilDamping(f, false, speed, rho);
     return b;
+}
+
+Matrix6d appendageLiftStiffness(const Appendages& a, double rho)
+{
+    Matrix6d c = Matrix6d::Zero();
+    if (a.skeg)
+        c += foilLiftStiffness(*a.skeg, true, rho);
+    for (const Foil& f : a.rudders)
+        c += foilLiftStiffness(f, true, rho);
+    for (const Foil& f : a.fins)
+        c += foilLiftStiffness(f, false, rho);
+    return c;
 }
 
 } // namespace davit

@@ -36,8 +36,15 @@
 //     B_foil = ½ ρ U A C_Lα · Jᵀ n nᵀ J,   J = pointTransfer(r),
 // coupling sway, roll and yaw (rudder, skeg) or heave, roll, pitch (fins). Lift slope:
 // Helmbold (1942) C_Lα = 2πΛ / (2 + sqrt(Λ² + 4)) with the effective aspect ratio of a foil
-// mounted on the hull Λ = 2 span²/area (hull as a reflection plane). Only the damping (velocity)
-// part is modelled; the lift due to the yaw angle itself (a manoeuvring stiffness) is not.
+// mounted on the hull Λ = 2 span²/area (hull as a reflection plane).
+// The lift of the body's ANGLE (a manoeuvring stiffness, the weathervane effect of a rudder or a
+// skeg): a rotation θ of the body turns the foil's normal to n + θ × n, so the inflow −U x̂ gets
+// the normal component U (x̂ × n)·θ and the lift ½ ρ U² A C_Lα ((x̂ × n)·θ) n, i.e. the
+// stiffness (per U², not symmetric; force F = −U² C ξ)
+//     C_foil = −½ ρ A C_Lα · Jᵀ n [0₃ᵀ (x̂ × n)ᵀ],
+// for a rudder at x < 0 C₆₆ = ½ ρ A C_Lα |x| > 0: it holds the yaw against the hull's Munk
+// moment −U² A₂₂ of the speed terms (forward_speed.h). The hull's own lift (its trailing-edge
+// Kutta condition at the stern) is not modelled.
 
 #include "motion/vessel.h"
 
@@ -91,5 +98,12 @@ Matrix6d foilDamping(const Foil& foil, bool lateral, double speed, double rho);
 
 /// Sum over the skeg, rudders and fins of a vessel.
 Matrix6d appendageDamping(const Appendages& appendages, double speed, double rho);
+
+/// Lift stiffness per U² (C_foil above; N/m per (m/s)², ...; about the origin, body axes) of
+/// one foil: the restoring of its angle of attack when the body rotates in the stream.
+Matrix6d foilLiftStiffness(const Foil& foil, bool lateral, double rho);
+
+/// Sum over the skeg, rudders and fins of a vessel (per U²).
+Matrix6d appendageLiftStiffness(const Appendages& appendages, double rho);
 
 } // namespace davit

@@ -148,6 +148,7 @@ VesselDynamics makeVesselDynamics(const Vessel& v, const Matrix6d& buoyancy,
     const Eigen::Matrix3d rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     d.body.externalStiffness = rotateModes(v.externalStiffness, rz);
     d.body.externalDamping = rotateModes(v.externalDamping, rz);
+    d.body.liftStiffness = rotateModes(appendageLiftStiffness(waterAppendages(v), o.rho), rz);
     d.body.length = v.particulars.lpp;
 
     d.periods = naturalPeriods(db, body, d.body.mass, d.body.stiffness + d.body.externalStiffness);

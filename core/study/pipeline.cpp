@@ -530,7 +530,7 @@ Vector6cd block(const Eigen::VectorXcd& xi, int body)
 /// Version of the recipes below and of the code behind motions, statistics and grids: bump it
 /// when solveCells / the motion model / the statistics compute differently for the same inputs
 /// (a cached result of the old code would otherwise be reused).
-constexpr int kResultRecipeVersion = 3; // 2: roll damping per frequency; alone = lines kept;
+constexpr int kResultRecipeVersion = 4; // 2: roll damping per frequency; alone = lines kept;
                                         // 3: encounter-frequency scattering (issue 16)
 
 /// Key of the motions of one configuration: its panel solution, what the equations of motion
@@ -547,7 +547,7 @@ std::string motionKey(const std::string& panelKey, const MotionSystem& sys,
     bool seaDependent = false;
     for (const MotionBody& b : sys.bodies) {
         h.field("body").add(b.name).add(b.mass).add(b.stiffness).add(b.externalStiffness);
-        h.add(b.externalDamping).add(b.length).add(b.rollVelocityAmplitude);
+        h.add(b.externalDamping).add(b.liftStiffness).add(b.length).add(b.rollVelocityAmplitude);
         h.add(static_cast<bool>(b.viscousDamping));
         seaDependent = seaDependent || static_cast<bool>(b.viscousDamping);
     }

@@ -514,6 +514,35 @@ private slots:
         QVERIFY(std::abs(helmboldLiftSlope(1e-4) / (kPi * 1e-4 / 2.0) - 1.0) < 1e-3);
         QVERIFY(std::abs(helmboldLiftSlope(1e5) / (2.0 * kPi) - 1.0) < 1e-4);
     }
+    void foilLiftStiffnessMatrix()
+    {
+        // Galilean identity: a yaw angle ψ in the stream −U x̂ gives a rudder the same inflow as
+        // a sway velocity v = −U ψ (both give the normal component U ψ), so the lift stiffness
+        // of the yaw column equals −B(:, sway)/U and the rest of the matrix is zero:
+        // C = −k (nᵀJ)ᵀ ẑ₆ᵀ with k = ½ ρ A C_Lα, i.e. C₁₅ = −k, C₃₅ = k z, C₅₅ = −k x (> 0 aft).
+        Foil f{5.0, 2.5, Eigen::Vector3d(-48.0, 0.0, -3.0), 0.0};
+        const double u = 10.0;
+        const Matrix6d c = foilLiftStiffness(f, true, kRho);
+        const Matrix6d b = foilDamping(f, true, u, kRho);
+        QVERIFY((c.col(5) + b.col(1) / u).norm() < 1e-12 * b.norm() / u);
+        QVERIFY(c.leftCols<5>().isZero());
+        const double k = 0.5 * kRho * 5.0 * helmboldLiftSlope(2.0 * 2.5 * 2.5 / 5.0);
+        QVERIFY(std::abs(c(5, 5) - 48.0 * k) < 1e-9 * k); // weathervane: restoring aft
+        QVERIFY(std::abs(c(3, 5) + 3.0 * k) < 1e-9 * k);
+        // A horizontal fin (normal z, x̂ × ẑ = −ŷ): a pitch θ (bow down) gives the inflow the
+        // normal component −U θ (the flow meets the fin from above), as a heave velocity
+        // w = U θ does, so C(:, pitch) = B(:, heave)/U.
+        Foil fin{2.0, 1.0, Eigen::Vector3d(10.0, 5.0, -4.0), 0.0};
+        const Matrix6d cf = foilLiftStiffness(fin, false, kRho);
+        const Matrix6d bf = foilDamping(fin, false, u, kRho);
+        QVERIFY((cf.col(4) - bf.col(2) / u).norm() < 1e-12 * bf.norm() / u);
+        QVERIFY(cf.leftCols<4>().isZero() && cf.col(5).isZero());
+        // The sum over a vessel's appendages.
+        Appendages a;
+        a.rudders = {f, f};
+        a.fins = {fin};
+        QVERIFY((appendageLiftStiffness(a, kRho) - (2.0 * c + cf)).norm() < 1e-9 * c.norm());
+    }
     void ikedaSpeedDependence()
     {
         IkedaInput in;
