@@ -16,6 +16,16 @@ option(DAVIT_BUILD_GUI "Build the Qt GUI (davit_ui, davit)" ON)
 option(DAVIT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DAVIT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(DAVIT_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address;undefined")
+# Fuzzing (tests/fuzz, docs/validation.md "Fuzzing and sanitizers"): with clang, every target
+# gets libFuzzer's coverage instrumentation and the fuzz_* programs link libFuzzer's main.
+# Without it the same fuzz targets are built as plain programs for the smoke tests.
+option(DAVIT_FUZZ "Build the tests/fuzz targets with clang's libFuzzer" OFF)
+# CTest time limits are multiplied by this (sanitizer builds run several times slower).
+set(DAVIT_TEST_TIMEOUT_FACTOR 1 CACHE STRING "Multiplier of every davit_add_test TIMEOUT")
+if(DAVIT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "DAVIT_FUZZ=ON needs clang (libFuzzer): configure with the 'fuzz' preset "
+                      "or -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -44,7 +54,9 @@ if(DAVIT_BUILD_GUI)
 endif()
 add_subdirectory(app)
 if(DAVIT_BUILD_TESTS)
-  add_subdirectory(tests)
+  add_subdirectory(tests) # tests/fuzz included
+elseif(DAVIT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/packaging/CMakeLists.txt)
   add_subdirectory(packaging)

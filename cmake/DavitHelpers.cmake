@@ -5,7 +5,10 @@ set(DAVIT_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 set(DAVIT_RESOURCES_DIR ${PROJECT_SOURCE_DIR}/resources)
 
 function(davit_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+  # -Wshadow=local is GCC's spelling; clang's is -Wshadow-uncaptured-local.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
+                                           $<$<CXX_COMPILER_ID:Clang>:-Wshadow-uncaptured-local>
                                            -Wnon-virtual-dtor -Wno-unknown-pragmas
                                            # GCC 12 false positives inside <string> (GCC PR105329)
                                            $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
@@ -13,9 +16,17 @@ function(davit_set_warnings target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(DAVIT_SANITIZE)
+    # Every report is fatal (-fno-sanitize-recover): a test or fuzz input that triggers
+    # undefined behaviour fails instead of printing and passing.
     string(REPLACE ";" "," _san "${DAVIT_SANITIZE}")
-    target_compile_options(${target} PRIVATE -fsanitize=${_san} -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=${_san})
+    target_compile_options(${target} PRIVATE -fsanitize=${_san} -fno-sanitize-recover=all
+                                             -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=${_san} -fno-sanitize-recover=all)
+  endif()
+  if(DAVIT_FUZZ)
+    # Coverage feedback for libFuzzer in every library; only tests/fuzz links its main.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
 
@@ -34,9 +45,20 @@ function(davit_core_module)
   davit_set_warnings(${t})
 endfunction()
 
+# The environment of a test in a sanitizer build (DAVIT_SANITIZE): stack traces on UBSan
+# reports; LeakSanitizer's suppressions for leaks inside system libraries (tests/sanitizers).
+set(DAVIT_SANITIZER_ENV)
+if(DAVIT_SANITIZE)
+  set(DAVIT_SANITIZER_ENV
+      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1"
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+endif()
+
 # davit_add_test(NAME test_x SOURCES t.cpp LIBS davit_mesh LABELS unit [GL] [TIMEOUT s])
 # A Qt Test executable registered with CTest. GL tests run under xvfb-run; the others with the
 # offscreen Qt platform. DAVIT_TEST_DATA and DAVIT_RESOURCES are compile definitions.
+# TIMEOUT (default 300 s) is multiplied by DAVIT_TEST_TIMEOUT_FACTOR.
 function(davit_add_test)
   cmake_parse_arguments(T "GL" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
@@ -54,6 +76,10 @@ function(davit_add_test)
   endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
+  endif()
+  math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${DAVIT_TEST_TIMEOUT_FACTOR}")
+  if(DAVIT_SANITIZER_ENV)
+    set_property(TEST ${T_NAME} APPEND PROPERTY ENVIRONMENT ${DAVIT_SANITIZER_ENV})
   endif()
   # Qt Test aborts a test function after QTEST_FUNCTION_TIMEOUT ms (default 5 min): give it the
   # test's own limit so that slow regression tests end by CTest's timeout, not Qt's watchdog.

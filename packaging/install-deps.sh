@@ -13,6 +13,8 @@ PACKAGES=(
   qt6-qpa-plugins libvtk9-dev libgl1-mesa-dri
   # tests: 3D tests under a virtual X server; benchmarks
   xvfb xauth libbenchmark-dev
+  # make fuzz: clang with its libFuzzer/sanitizer runtimes and OpenMP runtime (tests/fuzz)
+  clang libclang-rt-14-dev libomp-14-dev
   # packaging and docs checks
   dpkg-dev file appstream desktop-file-utils
 )
