@@ -19,34 +19,38 @@ const std::string kWhat = "fuzz input";
 template <typename Decode, typename Encode>
 void roundTrip(const char* name, const store::Bytes& blob, Decode decode, Encode encode)
 {
+    davit::fuzz::setReader(name);
     store::Bytes first;
     bool decoded = false;
-    davit::fuzz::expectDavitErrors(name, [&] {
+    davit::fuzz::expectDavitErrors([&] {
         const auto value = decode(blob);
         decoded = true;
         first = encode(value);
     });
     if (!decoded)
         return;
-    if (first.empty())
-        davit::fuzz::finding(std::string(name) + ": a decoded blob does not encode again");
+    if (first.empty()) {
+        davit::fuzz::finding("a decoded blob does not encode again");
+        return;
+    }
     store::Bytes second;
     try {
         second = encode(decode(first));
-    } catch (const davit::Error& e) {
-        davit::fuzz::finding(std::string(name) + ": the re-encoded blob is refused: " + e.what());
+    } catch (const std::exception& e) {
+        davit::fuzz::finding(std::string("the re-encoded blob is refused: ") + e.what());
+        return;
     }
     if (second != first)
-        davit::fuzz::finding(std::string(name) + ": encode(decode(blob)) is not canonical");
+        davit::fuzz::finding("encode(decode(blob)) is not canonical");
 }
 
 void checkMotionCells(const store::MotionCells& m)
 {
     if (m.xi.size() != m.nCells() || m.elevation.size() != m.nCells())
-        davit::fuzz::finding("decodeMotionCells: cell count does not match the grid");
+        davit::fuzz::finding("cell count does not match the grid");
     for (const auto& x : m.xi)
         if (x.size() != m.nModes)
-            davit::fuzz::finding("decodeMotionCells: a motion vector has the wrong size");
+            davit::fuzz::finding("a motion vector has the wrong size");
 }
 
 } // namespace

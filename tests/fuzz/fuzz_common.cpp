@@ -10,9 +10,32 @@
 
 namespace davit::fuzz {
 
+namespace {
+const char* g_reader = "(no reader)";
+
+[[noreturn]] void fatal(const std::string& what)
+{
+    std::fprintf(stderr, "fuzz: %s\n", what.c_str());
+    std::abort();
+}
+} // namespace
+
+void setReader(const char* reader)
+{
+    g_reader = reader;
+    noteReaderRan(reader);
+}
+
+const char* currentReader()
+{
+    return g_reader;
+}
+
 void finding(const std::string& what)
 {
-    std::fprintf(stderr, "fuzz finding: %s\n", what.c_str());
+    if (matchKnownFinding(g_reader, what))
+        return;
+    std::fprintf(stderr, "fuzz finding: %s: %s\n", g_reader, what.c_str());
     std::fflush(stderr);
     std::abort();
 }
@@ -21,7 +44,7 @@ MemoryFile::MemoryFile()
 {
     m_fd = memfd_create("davit-fuzz-input", MFD_CLOEXEC);
     if (m_fd < 0)
-        finding(std::string("memfd_create failed: ") + std::strerror(errno));
+        fatal(std::string("memfd_create failed: ") + std::strerror(errno));
     m_path = "/proc/self/fd/" + std::to_string(m_fd);
 }
 
@@ -34,12 +57,12 @@ MemoryFile::~MemoryFile()
 void MemoryFile::write(const std::uint8_t* data, std::size_t size)
 {
     if (ftruncate(m_fd, 0) != 0)
-        finding(std::string("ftruncate of the memory file failed: ") + std::strerror(errno));
+        fatal(std::string("ftruncate of the memory file failed: ") + std::strerror(errno));
     std::size_t done = 0;
     while (done < size) {
         const ssize_t n = pwrite(m_fd, data + done, size - done, static_cast<off_t>(done));
         if (n <= 0)
-            finding(std::string("write to the memory file failed: ") + std::strerror(errno));
+            fatal(std::string("write to the memory file failed: ") + std::strerror(errno));
         done += static_cast<std::size_t>(n);
     }
 }

@@ -3,7 +3,8 @@
 // sanitizers"). Each target is one LLVMFuzzerTestOneInput that hands the bytes to a real
 // reader. The expected outcome for bad bytes is a davit::Error (InputError, FileError, ...);
 // anything else is a finding and ends the process through fuzz::finding() (std::abort, which
-// libFuzzer turns into a crash file and the smoke driver into a failed test naming the input):
+// libFuzzer turns into a crash file and the smoke driver into a failed test naming the input;
+// known findings, reported and not yet fixed, are only counted):
 //   - a crash, a sanitizer report, an exception that is not a davit::Error,
 //   - a "successful" result that breaks the reader's documented contract (NaN/Inf in it,
 //     indices out of range, a result that its own writer cannot write back).
@@ -23,44 +24,48 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
 namespace davit::fuzz {
 
-/// Prints "fuzz finding: <what>" to stderr and aborts.
-[[noreturn]] void finding(const std::string& what);
+/// The reader under test, named in every finding (set by each target before it calls it).
+void setReader(const char* reader);
+const char* currentReader();
 
-/// A finding that is reported to the owner of the reader and not fixed yet: an exception of
-/// `reader` whose what() contains `signature` counts as a refused input (so that the smoke
-/// tests stay green and fuzzing goes on past it) and is tallied; its minimal reproducer is
-/// tests/fuzz/findings/<reproducer>. Remove the entry (known_findings.cpp) with the fix and
-/// move the reproducer to tests/fuzz/corpus/<target>/.
+/// "fuzz finding: <reader>: <what>" on stderr and std::abort(), unless the finding is a known
+/// one (below): then it is tallied and finding() returns.
+void finding(const std::string& what);
+
+/// A finding that is reported to the owner of the reader and not fixed yet: a finding of one
+/// of the `readers` (space-separated) whose message contains `signature` is tallied instead of
+/// aborting, so that the smoke tests stay green and fuzzing goes on past it; its minimal
+/// reproducer is tests/fuzz/findings/<reproducer>, replayed by every smoke run. With the fix,
+/// remove the entry (known_findings.cpp) and move the reproducer to tests/fuzz/corpus/<target>/.
 struct KnownFinding {
-    const char* reader;
+    const char* readers;
     const char* signature;
     const char* reproducer;
 };
-/// The entry that matches, or nullptr; counts the hit. Also notes that `reader` ran.
-const KnownFinding* matchKnownFinding(const char* reader, const char* what);
+/// The entry that matches, or nullptr; counts the hit.
+const KnownFinding* matchKnownFinding(const char* reader, const std::string& what);
+/// Notes that `reader` ran (setReader calls it), for the stale check of reportKnownFindings.
 void noteReaderRan(const char* reader);
-/// Prints the hits of each known finding to stderr (the smoke driver calls it at the end, after
-/// replaying tests/fuzz/findings/). Returns false when a known finding of a reader that ran was
-/// never hit: it is fixed, and its entry is stale.
+/// Prints the hits of each known finding to stderr (the smoke driver calls it at the end).
+/// Returns false when a known finding of a reader that ran was never hit: it is fixed (its
+/// reproducer no longer triggers it), and its entry is stale.
 bool reportKnownFindings();
 
 /// Runs f; a davit::Error is the expected outcome of bad input and is swallowed, any other
-/// exception is a finding (unless it is a known one). Returns true when f returned normally.
-template <typename F> bool expectDavitErrors(const char* reader, F&& f)
+/// exception is a finding. Returns true when f returned normally.
+template <typename F> bool expectDavitErrors(F&& f)
 {
-    noteReaderRan(reader);
     try {
         f();
         return true;
     } catch (const davit::Error&) {
         return false;
     } catch (const std::exception& e) {
-        if (matchKnownFinding(reader, e.what()))
-            return false;
-        finding(std::string(reader) + " threw a non-davit exception: " + e.what());
+        finding(std::string("threw a non-davit exception: ") + e.what());
     } catch (...) {
-        finding(std::string(reader) + " threw something that is not a std::exception");
+        finding("threw something that is not a std::exception");
     }
+    return false;
 }
 
 /// finding() unless x is finite; `what` names the value.

@@ -44,7 +44,8 @@ void fuzzMeshReader(const char* reader, Read read, const std::uint8_t* data, std
 {
     static MemoryFile file;
     file.write(data, size);
-    expectDavitErrors(reader, [&] {
+    setReader(reader);
+    expectDavitErrors([&] {
         MeshFileInfo info;
         const PanelMesh mesh = read(file.path(), MeshLoadOptions{}, &info);
         checkMesh(mesh, info);

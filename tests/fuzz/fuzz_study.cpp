@@ -46,17 +46,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
     const std::string text(reinterpret_cast<const char*>(data), size);
     davit::Study study;
-    if (!davit::fuzz::expectDavitErrors("studyFromJson",
-                                        [&] { study = davit::studyFromJson(text, kFile); }))
+    davit::fuzz::setReader("studyFromJson");
+    if (!davit::fuzz::expectDavitErrors([&] { study = davit::studyFromJson(text, kFile); }))
         return 0;
     checkStudy(study);
     std::string again;
     if (!davit::fuzz::expectDavitErrors(
-            "studyToJson", [&] { again = davit::studyToJson(study, kFile.parent_path()); }))
+            [&] { again = davit::studyToJson(study, kFile.parent_path()); })) {
         davit::fuzz::finding("studyToJson refused a study that studyFromJson accepted");
+        return 0;
+    }
     try {
         davit::studyFromJson(again, kFile);
-    } catch (const davit::Error& e) {
+    } catch (const std::exception& e) {
         davit::fuzz::finding(std::string("a study that was read is refused after studyToJson: ") +
                              e.what());
     }

@@ -73,17 +73,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
     const std::string text(reinterpret_cast<const char*>(data), size);
     davit::Vessel vessel;
+    davit::fuzz::setReader("parseVessel");
     if (!davit::fuzz::expectDavitErrors(
-            "parseVessel", [&] { vessel = davit::parseVessel(text, kSource, kBaseDir); }))
+            [&] { vessel = davit::parseVessel(text, kSource, kBaseDir); }))
         return 0;
     checkVessel(vessel);
     std::string again;
-    if (!davit::fuzz::expectDavitErrors("vesselToJson",
-                                        [&] { again = davit::vesselToJson(vessel); }))
+    if (!davit::fuzz::expectDavitErrors([&] { again = davit::vesselToJson(vessel); })) {
         davit::fuzz::finding("vesselToJson refused a vessel that parseVessel accepted");
+        return 0;
+    }
     try {
         davit::parseVessel(again, kSource, kBaseDir);
-    } catch (const davit::Error& e) {
+    } catch (const std::exception& e) {
         davit::fuzz::finding(std::string("a vessel that was read is refused after vesselToJson: ") +
                              e.what());
     }
