@@ -13,6 +13,14 @@ namespace davit::fuzz {
 namespace {
 const char* g_reader = "(no reader)";
 
+#ifdef DAVIT_FUZZ_LIBFUZZER
+// libFuzzer ends a bounded run with exit(): print the tally of the known findings then.
+const bool g_reportAtExit = [] {
+    std::atexit([] { reportKnownFindings(); });
+    return true;
+}();
+#endif
+
 [[noreturn]] void fatal(const std::string& what)
 {
     std::fprintf(stderr, "fuzz: %s\n", what.c_str());

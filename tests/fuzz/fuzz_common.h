@@ -19,6 +19,7 @@
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -46,10 +47,10 @@ struct KnownFinding {
 const KnownFinding* matchKnownFinding(const char* reader, const std::string& what);
 /// Notes that `reader` ran (setReader calls it), for the stale check of reportKnownFindings.
 void noteReaderRan(const char* reader);
-/// Prints the hits of each known finding to stderr (the smoke driver calls it at the end).
-/// Returns false when a known finding of a reader that ran was never hit: it is fixed (its
-/// reproducer no longer triggers it), and its entry is stale.
-bool reportKnownFindings();
+/// Prints the hits of each known finding to stderr (the smoke driver calls it at the end, with
+/// the file names it replayed). Returns false when a known finding of a reader that ran was
+/// never hit although its reproducer was replayed: it is fixed, and its entry is stale.
+bool reportKnownFindings(const std::vector<std::string>& replayedFileNames = {});
 
 /// Runs f; a davit::Error is the expected outcome of bad input and is swallowed, any other
 /// exception is a finding. Returns true when f returned normally.

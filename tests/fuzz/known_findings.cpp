@@ -3,6 +3,7 @@
 // the file and function to fix). Each reproducer is in tests/fuzz/findings/.
 #include "fuzz_common.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstring>
@@ -73,7 +74,7 @@ const KnownFinding* matchKnownFinding(const char* reader, const std::string& wha
     return nullptr;
 }
 
-bool reportKnownFindings()
+bool reportKnownFindings(const std::vector<std::string>& replayedFileNames)
 {
     bool ok = true;
     for (std::size_t i = 0; i < kKnown.size(); ++i) {
@@ -81,7 +82,8 @@ bool reportKnownFindings()
             std::fprintf(stderr,
                          "known finding hit %ld times: %s: \"%s\" (tests/fuzz/findings/%s)\n",
                          g_hits[i], kKnown[i].readers, kKnown[i].signature, kKnown[i].reproducer);
-        } else if (g_ran[i]) {
+        } else if (g_ran[i] && std::find(replayedFileNames.begin(), replayedFileNames.end(),
+                                         kKnown[i].reproducer) != replayedFileNames.end()) {
             std::fprintf(stderr,
                          "known finding no longer occurs: %s: \"%s\" (tests/fuzz/findings/%s): "
                          "remove it from tests/fuzz/known_findings.cpp and move the reproducer to "

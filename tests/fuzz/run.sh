@@ -3,7 +3,8 @@
 #   tests/fuzz/run.sh BUILD_DIR [SECONDS] [TARGET...]
 # SECONDS per target (default 60). Each target starts from its seed folders (BUILD_DIR/
 # tests/fuzz/fuzz_<t>.seeds) and keeps what it learns in BUILD_DIR/fuzz-corpus/<t>; crash,
-# leak and timeout inputs go to BUILD_DIR/fuzz-findings/<t>/. Prints the executions, the
+# leak and timeout inputs go to BUILD_DIR/fuzz-findings/<t>/; tests/fuzz/dict/<t>.dict, when
+# present, is the target's dictionary of keywords. Prints the executions, the
 # coverage and any finding of each target; exits 1 when a target found something.
 set -uo pipefail
 build=${1:?usage: run.sh BUILD_DIR [SECONDS] [TARGET...]}
@@ -27,10 +28,15 @@ for t in "${targets[@]}"; do
   log="$build/fuzz-logs/$t.log"
   mkdir -p "$corpus" "$findings" "$(dirname "$log")"
   mapfile -t seeds < <(grep -v '^$' "$seeds_file")
+  dict=()
+  here=$(dirname "$0")
+  if [ -f "$here/dict/$t.dict" ]; then
+    dict=(-dict="$here/dict/$t.dict")
+  fi
   echo "fuzz: $t for ${seconds} s (log $log)"
   # -seed fixed so that a run can be repeated; -timeout: an input taking 10 s is a finding.
   nice -n 10 "$exe" "$corpus" "${seeds[@]}" -max_total_time="$seconds" -seed=1 -timeout=10 \
-    -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
+    -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" \
     > "$log" 2>&1
   rc=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$')

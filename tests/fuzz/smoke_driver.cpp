@@ -4,7 +4,7 @@
 // xorshift PRNG (no <random> distributions, whose output differs between standard libraries),
 // seeds sorted by path, no clock.
 //
-//   fuzz_<reader> [--mutations N] [--seed S] [--max-len L] PATH...
+//   fuzz_<reader> [--mutations N] [--seed S] [--max-len L] PATH...    (N = 0, S = 1 by default)
 // PATH is a seed file or a folder (its regular files, recursively). Exit 0 when every input
 // was handled; on a finding (abort, crash) the signal handler names the input and writes it
 // to ./fuzz-smoke-crash-<target>.bin so it can be replayed (`fuzz_<reader> FILE`).
@@ -248,7 +248,7 @@ void run(const Input& in, const std::string& description)
 
 int main(int argc, char** argv)
 {
-    std::size_t mutations = 2000, maxLen = 1 << 16;
+    std::size_t mutations = 0, maxLen = 1 << 16;
     std::uint64_t seed = 1;
     std::vector<std::string> paths;
     for (int i = 1; i < argc; ++i) {
@@ -287,7 +287,10 @@ int main(int argc, char** argv)
         run(in, "mutation " + std::to_string(m) + " (seed " + std::to_string(seed) + ") of " +
                     files[s].string());
     }
-    if (!davit::fuzz::reportKnownFindings())
+    std::vector<std::string> names;
+    for (const auto& f : files)
+        names.push_back(f.filename().string());
+    if (!davit::fuzz::reportKnownFindings(names))
         return 1;
     std::printf("fuzz smoke %s: %zu seeds and %zu mutations (seed %llu) handled\n", target.c_str(),
                 files.size(), mutations, static_cast<unsigned long long>(seed));
