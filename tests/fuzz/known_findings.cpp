@@ -31,6 +31,11 @@ constexpr std::array kKnown{
     KnownFinding{"studyFromJson", "is not finite in a successfully read result",
                  "study_heading_overflow.davit"},
     KnownFinding{"studyFromJson", "is refused after studyToJson", "study_heading_huge.davit"},
+    // core/store/serialize.cpp decodeMotionCells accepts nModes = 0 (with an empty grid),
+    // which encodeMotionCells refuses ("motion results do not match their grid"): the decoder
+    // checks less than the encoder guarantees. Fix: require nModes > 0 in the decoder too.
+    KnownFinding{"decodeMotionCells", "a decoded blob does not encode again",
+                 "motion_cells_zero_modes.bin"},
     // core/mesh/mesh_io.cpp readGdf, readNemoh, readStl (ASCII): finite but huge coordinates
     // (1e300 m) are accepted and the panel geometry overflows (area = inf, normal = NaN). Fix:
     // refuse coordinates beyond a stated limit, or check the geometry in finish().
