@@ -132,8 +132,10 @@ inline store::Bytes polarBlob()
 
 template <typename M> bool sameBits(const M& a, const M& b)
 {
+    // memcmp on the null data() of empty matrices is undefined even for size 0 (UBSan).
     return a.rows() == b.rows() && a.cols() == b.cols() &&
-           std::memcmp(a.data(), b.data(), sizeof(typename M::Scalar) * a.size()) == 0;
+           (a.size() == 0 ||
+            std::memcmp(a.data(), b.data(), sizeof(typename M::Scalar) * a.size()) == 0);
 }
 
 inline bool sameBits(const HydroFrequencyResult& a, const HydroFrequencyResult& b)
