@@ -6,6 +6,7 @@
 #include "base/units.h"
 #include "hydro/bem/solver.h"
 #include "hydro/io/atomic_file.h"
+#include "motion/alongside.h"
 #include "motion/coefficients.h"
 #include "motion/forward_speed.h"
 #include "motion/motion_system.h"
@@ -46,8 +47,16 @@ constexpr const char* kUsage =
     "                      m/s²/m along x, y, z of VESSEL's axes; free_surface = elevation below\n"
     "                      the point incl. incident, diffracted and radiated waves; with --with\n"
     "                      also relative motion of every point pair of the two vessels)\n"
-    "       DIR/motions.txt conventions and warnings\n"
+    "       DIR/motions.txt conventions, restraints (external stiffness; OTHER's alongside\n"
+    "                      lines, applied as in `run`) and warnings\n"
     "Exit codes: 0 ok, 1 bad input, 2 usage.";
+
+std::string num(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
 
 std::vector<double> parseAt(const std::string& s)
 {
@@ -148,6 +157,12 @@ int runMotions(cli::Args& args)
         o.headings.push_back(degToRad(h));
     o.rho = rho;
     o.g = g;
+    // At speed the diffraction is the scattering of the true incident wave at ω_e, as in
+    // `run` (motion/forward_speed.h): every (μ, ω) this command needs, on the solved grid.
+    const double maxSpeed = knotsToMs(*std::max_element(speedsKn.begin(), speedsKn.end()));
+    if (maxSpeed > 0.0)
+        useScatteringPlan(o, std::make_shared<const ScatteringPlan>(
+                                 planScattering(o.omegas, o.headings, omegas, maxSpeed, g)));
 
     std::vector<HydroBody> bodies;
     for (const Placed& p : placed)
@@ -167,6 +182,23 @@ int runMotions(cli::Args& args)
                                               static_cast<int>(i));
         warnings.insert(warnings.end(), d.warnings.begin(), d.warnings.end());
         sys.bodies.push_back(std::move(d.body));
+    }
+    // The second vessel's alongside lines (painter, fenders, helm) hold it relative to the
+    // first, as in `run` and the app (motion/alongside.h; both configurations of a study).
+    std::string restraints;
+    if (placed.size() == 2) {
+        const Vessel& b = placed[1].vessel;
+        if (!b.alongsideStiffness.isZero() || !b.alongsideDamping.isZero()) {
+            sys.couplingStiffness = alongsideCoupling(b.alongsideStiffness, Eigen::Vector3d::Zero(),
+                                                      placed[1].position, placed[1].yaw);
+            sys.couplingDamping = alongsideCoupling(b.alongsideDamping, Eigen::Vector3d::Zero(),
+                                                    placed[1].position, placed[1].yaw);
+            restraints += b.name + " held alongside " + placed[0].vessel.name +
+                          " by its alongside_stiffness/alongside_damping (surge, sway, yaw: " +
+                          num(b.alongsideStiffness(0, 0)) + " N/m, " +
+                          num(b.alongsideStiffness(1, 1)) + " N/m, " +
+                          num(b.alongsideStiffness(5, 5)) + " N m/rad)";
+        }
     }
     std::vector<double> speeds;
     for (double u : speedsKn)
@@ -239,10 +271,19 @@ int runMotions(cli::Args& args)
                "relative to the incident crest at the first vessel's origin;\n"
                "forward speed: %s\n",
                noCorrection ? "encounter frequency only"
-                            : "encounter frequency + Salvesen-Tuck-Faltinsen terms");
+                            : "encounter frequency, scattering of the incident wave at ω_e and "
+                              "the speed terms of motion/forward_speed.h");
     for (const Placed& p : placed)
         info.print("%s at (%.3f, %.3f, %.3f) m, yaw %.2f deg\n", p.vessel.name.c_str(),
                    p.position.x(), p.position.y(), p.position.z(), radToDeg(p.yaw));
+    for (const Placed& p : placed)
+        info.print("restraints: %s external_stiffness diagonal surge %s N/m, sway %s N/m, yaw %s "
+                   "N m/rad\n",
+                   p.vessel.name.c_str(), num(p.vessel.externalStiffness(0, 0)).c_str(),
+                   num(p.vessel.externalStiffness(1, 1)).c_str(),
+                   num(p.vessel.externalStiffness(5, 5)).c_str());
+    if (!restraints.empty())
+        info.print("restraints: %s\n", restraints.c_str());
     info.print("panel method: %zu frequencies, %d unknowns, %.1f s\n", db.frequencies.size(),
                db.nUnknowns, db.timings.total);
     for (const std::string& w : warnings)

@@ -3,7 +3,7 @@ davit_add_test(NAME test_cli_shell SOURCES test_cli_shell.cpp LIBS Qt6::Core LAB
 target_compile_definitions(test_cli_shell PRIVATE DAVIT_CLI="$<TARGET_FILE:davit-cli>")
 add_dependencies(test_cli_shell davit-cli)
 # A following-sea cell at ω_e = 0 (issue 15, item 1): clean error without restraints, finite
-# values with them (script: omega_e_zero_test.cmake).
+# values with them; `motions --with` applies the alongside lines (script: omega_e_zero_test.cmake).
 add_test(NAME test_cli_omega_e_zero
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:davit-cli>
                  -DDATA=${PROJECT_SOURCE_DIR}/tests/data/study/omega_e_zero

@@ -40,3 +40,28 @@ foreach(f ${csvs})
     endif()
   endforeach()
 endforeach()
+
+# `davit-cli motions --with` applies the second vessel's alongside lines as `run` does (issue 16):
+# the box boat of boat_lines.json has no other restraint in sway and yaw, so at ω_e = 0 the
+# equations are singular without the lines (exit 1) and regular with them.
+execute_process(COMMAND ${CLI} motions ${DATA}/ship_restrained.json --with ${DATA}/boat_lines.json
+                --speeds-kn 10 --headings 0 --omega 1.2,1.906261906058 --out ${WORK}/motions
+                --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "motions --with boat_lines.json: exit ${rc}, expected 0\n${out}\n${err}")
+endif()
+file(READ ${WORK}/motions/motions.txt info)
+string(FIND "${info}" "held alongside" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "motions.txt does not name the alongside lines:\n${info}")
+endif()
+file(STRINGS ${WORK}/motions/raos.csv rows REGEX "^box boat on lines,")
+list(LENGTH rows n)
+if(NOT n EQUAL 12)
+  message(FATAL_ERROR "raos.csv: ${n} rows of the boat, expected 12 (2 frequencies x 6 modes)")
+endif()
+foreach(line ${rows})
+  if(line MATCHES "nan|inf")
+    message(FATAL_ERROR "motions --with: not finite: ${line}")
+  endif()
+endforeach()
