@@ -45,17 +45,30 @@ struct GeneratorDef {
     std::vector<ParameterDef> parameters;
 };
 
+/// Grading toward a gap (GapGrading, mesh/generators.h) with the panel size `size` (0 = none),
+/// appended to the parameters of the generators that take it.
+std::vector<ParameterDef> withGrading(std::vector<ParameterDef> p, double size)
+{
+    const GapGrading g = demoFrigateGrading();
+    p.push_back({"grade", "Gap panel size (0 = uniform)", size, 0.0, 1e3, 3, "m"});
+    p.push_back({"grade_x", "Gap band centre x", 0.0, -1e4, 1e4, 3, "m"});
+    p.push_back({"grade_half_length", "Gap band half length", g.halfLength, 0.0, 1e4, 3, "m"});
+    p.push_back({"grade_depth", "Gap band depth", g.depth, 0.0, 1e4, 3, "m"});
+    p.push_back({"grade_growth", "Gap grading growth", g.growth, 1.01, 2.0, 3, ""});
+    return p;
+}
+
 /// Defaults as in `davit-cli mesh generate` (app/cli/cmd_mesh.cpp) where it has them.
 const std::vector<GeneratorDef>& generatorDefs()
 {
     static const std::vector<GeneratorDef> defs = {
-        {"box",
-         "Box (L × B × T)",
-         {{"length", "Length L", 10.0, 0.01, 1e4, 3, "m"},
-          {"beam", "Beam B", 5.0, 0.01, 1e4, 3, "m"},
-          {"draft", "Draft T", 2.0, 0.01, 1e4, 3, "m"},
-          {"freeboard", "Freeboard", 2.0, 0.0, 1e4, 3, "m"},
-          {"panels", "Wet panels", 600, 8, 50000, 0, ""}}},
+        {"box", "Box (L × B × T)",
+         withGrading({{"length", "Length L", 10.0, 0.01, 1e4, 3, "m"},
+                      {"beam", "Beam B", 5.0, 0.01, 1e4, 3, "m"},
+                      {"draft", "Draft T", 2.0, 0.01, 1e4, 3, "m"},
+                      {"freeboard", "Freeboard", 2.0, 0.0, 1e4, 3, "m"},
+                      {"panels", "Wet panels", 600, 8, 50000, 0, ""}},
+                     0.0)},
         {"cylinder",
          "Vertical cylinder",
          {{"radius", "Radius R", 5.0, 0.01, 1e4, 3, "m"},
@@ -66,22 +79,24 @@ const std::vector<GeneratorDef>& generatorDefs()
          "Hemisphere (floating half sphere)",
          {{"radius", "Radius R", 5.0, 0.01, 1e4, 3, "m"},
           {"panels", "Wet panels", 1000, 8, 50000, 0, ""}}},
-        {"wigley",
-         "Wigley hull",
-         {{"length", "Length L", 100.0, 0.1, 1e4, 3, "m"},
-          {"beam", "Beam B", 10.0, 0.01, 1e4, 3, "m"},
-          {"draft", "Draft T", 6.25, 0.01, 1e4, 3, "m"},
-          {"c1", "c1", 0.2, -10, 10, 3, ""},
-          {"c2", "c2", 0.0, -10, 10, 3, ""},
-          {"c3", "c3", 1.0, -10, 10, 3, ""},
-          {"freeboard", "Freeboard", 3.0, 0.0, 1e4, 3, "m"},
-          {"panels", "Wet panels", 1000, 8, 50000, 0, ""}}},
+        {"wigley", "Wigley hull",
+         withGrading({{"length", "Length L", 100.0, 0.1, 1e4, 3, "m"},
+                      {"beam", "Beam B", 10.0, 0.01, 1e4, 3, "m"},
+                      {"draft", "Draft T", 6.25, 0.01, 1e4, 3, "m"},
+                      {"c1", "c1", 0.2, -10, 10, 3, ""},
+                      {"c2", "c2", 0.0, -10, 10, 3, ""},
+                      {"c3", "c3", 1.0, -10, 10, 3, ""},
+                      {"freeboard", "Freeboard", 3.0, 0.0, 1e4, 3, "m"},
+                      {"panels", "Wet panels", 1000, 8, 50000, 0, ""}},
+                     0.0)},
         {"s175",
          "S175 container ship",
          {{"draft", "Draft (from baseline)", 9.5, 0.1, 30, 3, "m"},
           {"panels", "Wet panels", 1500, 50, 50000, 0, ""}}},
-        {"frigate", "Demo frigate", {{"panels", "Wet panels", 1400, 50, 50000, 0, ""}}},
-        {"rhib", "Demo RHIB", {{"panels", "Wet panels", 400, 50, 50000, 0, ""}}},
+        {"frigate", "Demo frigate",
+         withGrading({{"panels", "Wet panels", 1400, 50, 50000, 0, ""}},
+                     demoFrigateGrading().panelSize)},
+        {"rhib", "Demo RHIB", withGrading({{"panels", "Wet panels", 400, 50, 50000, 0, ""}}, 0.0)},
     };
     return defs;
 }
@@ -144,8 +159,16 @@ PanelMesh generateHull(const QString& kind, const QMap<QString, double>& paramet
     const QMap<QString, double> p = completed(kind, parameters);
     const int n = static_cast<int>(std::lround(p.value(QStringLiteral("panels"))));
     auto v = [&](const char* name) { return p.value(QLatin1String(name)); };
+    GapGrading g; // zero where the generator has no grading parameters
+    if (p.contains(QStringLiteral("grade"))) {
+        g.panelSize = v("grade");
+        g.centreX = v("grade_x");
+        g.halfLength = v("grade_half_length");
+        g.depth = v("grade_depth");
+        g.growth = v("grade_growth");
+    }
     if (kind == QLatin1String("box"))
-        return makeBox(v("length"), v("beam"), v("draft"), v("freeboard"), n);
+        return makeBox(v("length"), v("beam"), v("draft"), v("freeboard"), n, g);
     if (kind == QLatin1String("cylinder"))
         return makeCylinder(v("radius"), v("draft"), v("freeboard"), n);
     if (kind == QLatin1String("hemisphere"))
@@ -159,22 +182,29 @@ PanelMesh generateHull(const QString& kind, const QMap<QString, double>& paramet
         w.c2 = v("c2");
         w.c3 = v("c3");
         w.freeboard = v("freeboard");
-        return makeWigley(w, n);
+        return makeWigley(w, n, g);
     }
     if (kind == QLatin1String("s175"))
         return makeS175(v("draft"), n);
+    DemoHullParameters dp;
+    dp.grading = g;
     if (kind == QLatin1String("frigate"))
-        return makeFrigate(n);
-    return makeRhib(n); // requireDef() above admits nothing else
+        return makeFrigate(n, dp);
+    return makeRhib(n, dp); // requireDef() above admits nothing else
 }
 
 QString hullGeneratorDescription(const QString& kind, const QMap<QString, double>& parameters)
 {
     const QMap<QString, double> p = completed(kind, parameters);
     QStringList parts;
+    const double grade = p.value(QStringLiteral("grade"), 0.0);
     for (const ParameterDef& q : requireDef(kind).parameters) {
         const double x = p.value(QLatin1String(q.name));
-        if (QLatin1String(q.name) == QLatin1String("panels"))
+        if (QLatin1String(q.name).startsWith(QLatin1String("grade_")) && grade == 0)
+            continue; // the band of an ungraded hull says nothing
+        if (QLatin1String(q.name) == QLatin1String("grade") && grade == 0)
+            parts << QStringLiteral("ungraded");
+        else if (QLatin1String(q.name) == QLatin1String("panels"))
             parts << QStringLiteral("%1 wet panels").arg(std::lround(x));
         else
             parts << QStringLiteral("%1 %2%3").arg(

@@ -4,7 +4,10 @@
 //  - a generator of core/mesh/generators.h with its parameters: hemisphere (radius), vertical
 //    cylinder (radius, draft, freeboard), box (L, B, T, freeboard), Wigley (L, B, T, c1, c2, c3,
 //    freeboard), S175 (draft), the demo frigate and RHIB; each with the wanted number of wet
-//    panels. Generated hulls are in body axes (origin on the waterline, z up).
+//    panels. Box, Wigley, frigate and RHIB also take the grading toward a gap (GapGrading:
+//    "grade" = panel size in the band, 0 = uniform; "grade_x", "grade_half_length",
+//    "grade_depth", "grade_growth"); the frigate's default is the demo mesh's grading.
+//    Generated hulls are in body axes (origin on the waterline, z up).
 // Transform: x' = R (s x) + t with scale s, rotation R = rotationXYZ(roll, pitch, yaw)
 // (core/mesh/mesh_ops.h) and offset t in metres. Reading and generating run off the GUI
 // thread. A file that cannot be read (or parameters a generator refuses) shows the core's

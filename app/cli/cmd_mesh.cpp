@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -33,9 +34,15 @@ const char* kUsage =
     "      Formats by extension: .gdf (WAMIT), .dat (NEMOH), .stl (ASCII; .stlb: binary STL).\n"
     "  davit-cli mesh generate KIND [--radius R] [--length L] [--beam B] [--draft T]\n"
     "                           [--freeboard F] [--panels N] -o FILE\n"
+    "                           [--grade H [--grade-x X] [--grade-half-length L]\n"
+    "                            [--grade-depth D] [--grade-growth Q]]\n"
     "      KIND: hemisphere, cylinder, box, wigley, s175, frigate, rhib. --panels is the\n"
     "      approximate number of wet panels. frigate, rhib and s175 without options give the\n"
-    "      demo and reference vessels at their design drafts.\n";
+    "      demo and reference vessels at their design drafts.\n"
+    "      Grading toward a gap (box, wigley, frigate, rhib): panels of at most H m over\n"
+    "      |x - X| <= L and from the waterline down to z = -D, on both sides, growing by at most\n"
+    "      Q from one to the next away from there (defaults X 0, L 7.5, D 1, Q 1.5; H 0 = none).\n"
+    "      The frigate is graded by default (the demo mesh: H 0.6); --grade 0 gives it uniform.\n";
 
 std::string jsonString(const std::string& s)
 {
@@ -174,6 +181,29 @@ int runConvert(Args& args)
     return 0;
 }
 
+/// The --grade options of `mesh generate`, applied over a kind's default grading.
+struct GradingOptions {
+    std::optional<double> h, x, l, d, q;
+    explicit GradingOptions(Args& a)
+        : h(a.number("--grade")), x(a.number("--grade-x")), l(a.number("--grade-half-length")),
+          d(a.number("--grade-depth")), q(a.number("--grade-growth"))
+    {
+    }
+    bool given() const { return h || x || l || d || q; }
+    GapGrading over(GapGrading g) const
+    {
+        g.panelSize = h.value_or(g.panelSize);
+        if (g.panelSize == 0 && (x || l || d || q))
+            throw UsageError("--grade-x, --grade-half-length, --grade-depth and --grade-growth "
+                             "need --grade H (H > 0)");
+        g.centreX = x.value_or(g.centreX);
+        g.halfLength = l.value_or(g.halfLength);
+        g.depth = d.value_or(g.depth);
+        g.growth = q.value_or(g.growth);
+        return g;
+    }
+};
+
 int runGenerate(Args& args)
 {
     auto out = args.option("-o");
@@ -182,6 +212,7 @@ int runGenerate(Args& args)
     const auto radius = args.number("--radius"), length = args.number("--length"),
                beam = args.number("--beam"), draft = args.number("--draft"),
                freeboard = args.number("--freeboard"), panels = args.number("--panels");
+    const GradingOptions gradingArgs(args);
     const auto pos = args.finish();
     if (pos.size() != 1)
         throw UsageError("mesh generate needs one KIND");
@@ -194,6 +225,10 @@ int runGenerate(Args& args)
             throw UsageError("option not used by '" + kind + "'");
     };
     PanelMesh m;
+    if (gradingArgs.given())
+        only(kind == "box" || kind == "wigley" || kind == "frigate" || kind == "rhib");
+    const GapGrading grading =
+        gradingArgs.over(kind == "frigate" ? demoFrigateGrading() : GapGrading{});
     if (kind == "hemisphere") {
         only(!length && !beam && !draft && !freeboard);
         m = makeHemisphere(radius.value_or(5.0), n(1000));
@@ -204,7 +239,8 @@ int runGenerate(Args& args)
     } else if (kind == "box") {
         only(!radius);
         const double T = draft.value_or(2.0);
-        m = makeBox(length.value_or(10.0), beam.value_or(5.0), T, freeboard.value_or(T), n(600));
+        m = makeBox(length.value_or(10.0), beam.value_or(5.0), T, freeboard.value_or(T), n(600),
+                    grading);
     } else if (kind == "wigley") {
         only(!radius);
         WigleyParameters w;
@@ -212,13 +248,15 @@ int runGenerate(Args& args)
         w.beam = beam.value_or(w.length / 10.0);
         w.draft = draft.value_or(w.beam / 1.6);
         w.freeboard = freeboard.value_or(0.5 * w.draft);
-        m = makeWigley(w, n(1000));
+        m = makeWigley(w, n(1000), grading);
     } else if (kind == "s175") {
         only(!radius && !length && !beam && !freeboard);
         m = makeS175(draft.value_or(9.5), n(1500));
     } else if (kind == "frigate" || kind == "rhib") {
         only(!radius && !length && !beam && !draft && !freeboard);
-        m = kind == "frigate" ? makeFrigate(n(1400)) : makeRhib(n(400));
+        DemoHullParameters p;
+        p.grading = grading;
+        m = kind == "frigate" ? makeFrigate(n(1400), p) : makeRhib(n(400), p);
     } else {
         throw UsageError("unknown KIND '" + kind +
                          "' (hemisphere, cylinder, box, wigley, s175, frigate, rhib)");

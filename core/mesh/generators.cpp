@@ -7,6 +7,7 @@
 #include "mesh/lid.h"
 #include "mesh/mesh_ops.h"
 #include "mesh/paving.h"
+#include "mesh/ship_grid.h"
 #include "mesh/waterline.h"
 
 #include <algorithm>
@@ -23,7 +24,15 @@ namespace davit {
 
 namespace {
 
-using Poly2 = std::vector<Eigen::Vector2d>; // (y, z)
+using detail::hullFromGrid;
+using detail::Poly2;
+using detail::polyLength;
+using detail::Section;
+using detail::sectionRows;
+using detail::shipCounts;
+using detail::shipFromSections;
+using detail::ShipGrid;
+using detail::splitSection;
 
 void requirePositive(double v, const char* what)
 {
@@ -36,361 +45,6 @@ int panelsArg(int n)
     DAVIT_REQUIRE(n >= 8 && n <= 200000, "number of panels out of range", std::to_string(n),
                   "8 .. 200000", "give --panels between 8 and 200000");
     return n;
-}
-
-double polyLength(const Poly2& p)
-{
-    double L = 0;
-    for (std::size_t k = 0; k + 1 < p.size(); ++k)
-        L += (p[k + 1] - p[k]).norm();
-    return L;
-}
-
-/// n segments of equal arc length along p; endpoints exact.
-Poly2 resample(const Poly2& p, int n)
-{
-    Poly2 out;
-    const double L = polyLength(p);
-    if (p.size() < 2 || L <= 0) {
-        out.assign(static_cast<std::size_t>(n) + 1,
-                   p.empty() ? Eigen::Vector2d::Zero() : p.front());
-        return out;
-    }
-    std::size_t seg = 0;
-    double s0 = 0; // arc length at p[seg]
-    out.push_back(p.front());
-    for (int k = 1; k < n; ++k) {
-        const double s = L * k / n;
-        while (seg + 2 < p.size() && s0 + (p[seg + 1] - p[seg]).norm() < s) {
-            s0 += (p[seg + 1] - p[seg]).norm();
-            ++seg;
-        }
-        const double l = (p[seg + 1] - p[seg]).norm();
-        const double t = l > 0 ? std::clamp((s - s0) / l, 0.0, 1.0) : 0.0;
-        out.push_back(p[seg] + t * (p[seg + 1] - p[seg]));
-    }
-    out.push_back(p.back());
-    return out;
-}
-
-/// Concatenated resampling of consecutive pieces with the given segment counts.
-Poly2 resamplePieces(const std::vector<Poly2>& pieces, std::vector<int> counts, int total)
-{
-    if (pieces.empty())
-        return {};
-    if (counts.size() != pieces.size()) {
-        // Allocate in proportion to length, at least one segment each.
-        double L = 0;
-        for (const auto& p : pieces)
-            L += polyLength(p);
-        counts.assign(pieces.size(), 1);
-        int used = static_cast<int>(pieces.size());
-        for (std::size_t k = 0; k < pieces.size() && L > 0; ++k) {
-            const int c =
-                std::max(1, static_cast<int>(std::lround(total * polyLength(pieces[k]) / L)));
-            counts[k] = c;
-        }
-        used = std::accumulate(counts.begin(), counts.end(), 0);
-        while (used != total) {
-            auto it = std::max_element(counts.begin(), counts.end());
-            if (used > total) {
-                if (*it <= 1)
-                    break;
-                --*it;
-                --used;
-            } else {
-                ++*it;
-                ++used;
-            }
-        }
-    }
-    Poly2 out;
-    for (std::size_t k = 0; k < pieces.size(); ++k) {
-        Poly2 r = resample(pieces[k], counts[k]);
-        out.insert(out.end(), r.begin() + (k == 0 ? 0 : 1), r.end());
-    }
-    return out;
-}
-
-/// A section from keel (y = 0) to deck edge with corner points that must stay grid lines.
-struct Section {
-    Poly2 pts;
-    std::vector<int> corners;
-};
-
-/// Splits a section into pieces at its corners and at z = 0: wet pieces then dry pieces.
-void splitSection(const Section& s, std::vector<Poly2>& wet, std::vector<Poly2>& dry)
-{
-    wet.clear();
-    dry.clear();
-    Poly2 cur{s.pts.front()};
-    auto flush = [&]() {
-        if (cur.size() >= 2) {
-            const double zm = 0.5 * (cur.front().y() + cur.back().y());
-            (zm < 0 ? wet : dry).push_back(cur);
-        }
-        cur = {cur.back()};
-    };
-    for (std::size_t k = 0; k + 1 < s.pts.size(); ++k) {
-        const Eigen::Vector2d a = s.pts[k], b = s.pts[k + 1];
-        if ((a.y() < 0 && b.y() > 0) || (a.y() > 0 && b.y() < 0)) {
-            const double t = a.y() / (a.y() - b.y());
-            Eigen::Vector2d c = a + t * (b - a);
-            c.y() = 0.0;
-            cur.push_back(c);
-            flush();
-        }
-        cur.push_back(b);
-        if (b.y() == 0.0 && k + 2 < s.pts.size())
-            flush();
-        if (std::find(s.corners.begin(), s.corners.end(), static_cast<int>(k + 1)) !=
-            s.corners.end())
-            flush();
-    }
-    flush();
-}
-
-struct ShipGrid {
-    std::vector<double> x;   // stations, aft to forward
-    std::vector<Poly2> rows; // per station: nWet + nDry + 1 points (y, z)
-    int nWet = 0, nDry = 0, nDeck = 1;
-};
-
-/// Resamples a section into the grid rows: wet part nWet segments, dry part nDry.
-Poly2 sectionRows(const Section& s, int nWet, int nDry, const std::vector<int>& wetRef,
-                  const std::vector<int>& dryRef)
-{
-    std::vector<Poly2> wet, dry;
-    splitSection(s, wet, dry);
-    Poly2 w = wet.empty() ? Poly2(static_cast<std::size_t>(nWet) + 1, s.pts.front())
-                          : resamplePieces(wet, wetRef, nWet);
-    Poly2 d = dry.empty() ? Poly2(static_cast<std::size_t>(nDry) + 1, s.pts.back())
-                          : resamplePieces(dry, dryRef, nDry);
-    if (!wet.empty())
-        w.back().y() = 0.0;
-    if (!dry.empty() && !wet.empty())
-        d.front() = w.back();
-    w.insert(w.end(), d.begin() + 1, d.end());
-    w.front().x() = 0.0; // keel on the centreline
-    return w;
-}
-
-/// Reference piece counts from a representative (midship) section.
-void referenceCounts(const Section& s, int nWet, int nDry, std::vector<int>& wetRef,
-                     std::vector<int>& dryRef)
-{
-    std::vector<Poly2> wet, dry;
-    splitSection(s, wet, dry);
-    auto alloc = [](const std::vector<Poly2>& pcs, int total) {
-        Poly2 dummy;
-        std::vector<int> c;
-        double L = 0;
-        for (const auto& p : pcs)
-            L += polyLength(p);
-        for (const auto& p : pcs)
-            c.push_back(std::max(1, static_cast<int>(std::lround(total * polyLength(p) / L))));
-        int used = std::accumulate(c.begin(), c.end(), 0);
-        while (used != total && !c.empty()) {
-            auto it = std::max_element(c.begin(), c.end());
-            if (used > total) {
-                if (*it <= 1)
-                    break;
-                --*it;
-                --used;
-            } else {
-                ++*it;
-                ++used;
-            }
-        }
-        return c;
-    };
-    wetRef = alloc(wet, nWet);
-    dryRef = alloc(dry, nDry);
-}
-
-/// Port half of a ship-like hull from the grid (side, deck, end caps), then mirrored and
-/// tagged wet/dry at z = 0.
-PanelMesh hullFromGrid(const ShipGrid& g, const std::string& name)
-{
-    std::vector<Eigen::Vector3d> v;
-    std::vector<Panel> panels;
-    const int nx = static_cast<int>(g.x.size()) - 1;
-    const int nr = g.nWet + g.nDry;
-    const int nd = g.nDeck;
-    auto side = [&](int i, int j) { return i * (nr + 1) + j; };
-    for (int i = 0; i <= nx; ++i)
-        for (int j = 0; j <= nr; ++j) {
-            const Eigen::Vector2d& p =
-                g.rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
-            v.emplace_back(g.x[static_cast<std::size_t>(i)], p.x(), p.y());
-        }
-    auto quad = [&](int a, int b, int c, int d) {
-        Panel p;
-        p.vertices = {a, b, c, d};
-        panels.push_back(p);
-    };
-    for (int i = 0; i < nx; ++i)
-        for (int j = 0; j < nr; ++j)
-            quad(side(i, j), side(i, j + 1), side(i + 1, j + 1), side(i + 1, j));
-    // Points across the deck and the end caps: y scaled by (1 - k/nd), the same expression
-    // everywhere so that shared points are bit-identical.
-    auto across = [&](int i, int j, int k) {
-        const Eigen::Vector2d& p = g.rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
-        v.emplace_back(g.x[static_cast<std::size_t>(i)],
-                       p.x() * (1.0 - static_cast<double>(k) / nd), p.y());
-        return static_cast<int>(v.size()) - 1;
-    };
-    std::vector<std::vector<int>> deck(static_cast<std::size_t>(nx) + 1);
-    for (int i = 0; i <= nx; ++i)
-        for (int k = 0; k <= nd; ++k)
-            deck[static_cast<std::size_t>(i)].push_back(across(i, nr, k));
-    for (int i = 0; i < nx; ++i)
-        for (int k = 0; k < nd; ++k) {
-            const auto& a = deck[static_cast<std::size_t>(i)];
-            const auto& b = deck[static_cast<std::size_t>(i + 1)];
-            quad(a[static_cast<std::size_t>(k)], a[static_cast<std::size_t>(k + 1)],
-                 b[static_cast<std::size_t>(k + 1)], b[static_cast<std::size_t>(k)]);
-        }
-    // End caps (transoms) in the planes x = x_0 and x = x_n: paved in the (z, y) plane as the
-    // half region between the section, the deck line and the centreline.
-    double hSize = (g.x.back() - g.x.front()) / nx;
-    for (int end = 0; end < 2; ++end) {
-        const int i = end == 0 ? 0 : nx;
-        const auto& row = g.rows[static_cast<std::size_t>(i)];
-        double ymax = 0;
-        for (const auto& p : row)
-            ymax = std::max(ymax, p.x());
-        if (ymax <= 0)
-            continue;
-        std::vector<int> chain; // deck centreline, deck line out, section down to the keel
-        for (int k = nd; k > 0; --k)
-            chain.push_back(deck[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)]);
-        for (int j = nr; j >= 0; --j)
-            chain.push_back(side(i, j));
-        std::vector<int> uniq;
-        for (int c : chain)
-            if (uniq.empty() ||
-                v[static_cast<std::size_t>(c)] != v[static_cast<std::size_t>(uniq.back())])
-                uniq.push_back(c);
-        std::vector<Eigen::Vector3d> plane;
-        std::vector<int> local;
-        for (int c : uniq) {
-            const Eigen::Vector3d& p = v[static_cast<std::size_t>(c)];
-            plane.emplace_back(p.z(), p.y(), 0.0);
-            local.push_back(static_cast<int>(plane.size()) - 1);
-        }
-        const int nChain = static_cast<int>(plane.size());
-        std::vector<Panel> capPanels;
-        detail::Paver pv{plane, capPanels, 0, PanelKind::WetHull, 0.0};
-        pv.pave(local, hSize, true);
-        std::vector<int> map(plane.size());
-        for (int k = 0; k < static_cast<int>(plane.size()); ++k) {
-            if (k < nChain) {
-                map[static_cast<std::size_t>(k)] = uniq[static_cast<std::size_t>(k)];
-            } else {
-                const Eigen::Vector3d& q = plane[static_cast<std::size_t>(k)];
-                v.emplace_back(g.x[static_cast<std::size_t>(i)], q.y(), q.x());
-                map[static_cast<std::size_t>(k)] = static_cast<int>(v.size()) - 1;
-            }
-        }
-        for (Panel p : capPanels) {
-            const int nvp = p.nVertices();
-            for (int k = 0; k < nvp; ++k)
-                p.vertices[static_cast<std::size_t>(k)] =
-                    map[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])];
-            if (end == 1) { // the paving's normal is -x: reverse for the forward end
-                if (nvp == 4)
-                    std::swap(p.vertices[1], p.vertices[3]);
-                else
-                    std::swap(p.vertices[1], p.vertices[2]);
-            }
-            p.kind = PanelKind::WetHull;
-            panels.push_back(p);
-        }
-    }
-    PanelMesh half(std::move(v), std::move(panels));
-    mergeCoincidentVertices(half, 0.0);
-    double amax = 0;
-    for (const auto& gg : half.geometry())
-        amax = std::max(amax, gg.area);
-    removeDegeneratePanels(half, 1e-12 * amax);
-    mergeCoincidentVertices(half, 0.0);
-    // Warped quads (where sections change shape quickly) become two flat triangles, split
-    // along the shorter diagonal.
-    {
-        std::vector<Panel> ps;
-        for (int i = 0; i < half.nPanels(); ++i) {
-            Panel p = half.panel(i);
-            if (p.nVertices() == 4 && half.geometry(i).warp > 0.02) {
-                const auto c = half.corners(i);
-                // A triangle with all corners on y = 0 would coincide with its mirror image.
-                auto onCl = [&](int k) { return c[static_cast<std::size_t>(k)].y() == 0.0; };
-                const bool bad02 =
-                    (onCl(0) && onCl(1) && onCl(2)) || (onCl(0) && onCl(2) && onCl(3));
-                const bool bad13 =
-                    (onCl(0) && onCl(1) && onCl(3)) || (onCl(1) && onCl(2) && onCl(3));
-                if (bad02 && bad13) {
-                    ps.push_back(p);
-                    continue;
-                }
-                const bool d02 = bad13 || (!bad02 && (c[2] - c[0]).norm() <= (c[3] - c[1]).norm());
-                Panel a = p, b = p;
-                const auto& q = p.vertices;
-                a.vertices = d02 ? std::array<int, 4>{q[0], q[1], q[2], -1}
-                                 : std::array<int, 4>{q[0], q[1], q[3], -1};
-                b.vertices = d02 ? std::array<int, 4>{q[0], q[2], q[3], -1}
-                                 : std::array<int, 4>{q[1], q[2], q[3], -1};
-                ps.push_back(a);
-                ps.push_back(b);
-            } else {
-                ps.push_back(p);
-            }
-        }
-        std::vector<Eigen::Vector3d> hv = half.vertices();
-        half.assign(std::move(hv), std::move(ps));
-    }
-    half.name = name;
-    PanelMesh full = mirrorY(half, 0.0);
-    return clipAtWaterline(full);
-}
-
-/// Panel counts for a ship of length L, wet half-girth gw, dry girth gd, deck half-beam bd.
-void shipCounts(int wetPanels, double L, double gw, double gd, double bd, int& nx, int& nw,
-                int& ndry, int& ndeck)
-{
-    const double half = wetPanels / 2.0;
-    nw = std::max(3, static_cast<int>(std::lround(std::sqrt(half * gw / L))));
-    nx = std::max(4, static_cast<int>(std::lround(half / nw)));
-    const double h = L / nx;
-    ndry = std::max(1, static_cast<int>(std::lround(gd / h)));
-    ndeck = std::max(1, static_cast<int>(std::lround(bd / h)));
-}
-
-PanelMesh shipFromSections(const std::function<Section(double)>& station, double xAft, double xFwd,
-                           double xMid, int wetPanels, const std::string& name)
-{
-    const Section mid = station(xMid);
-    std::vector<Poly2> wet, dry;
-    splitSection(mid, wet, dry);
-    double gw = 0, gd = 0;
-    for (const auto& p : wet)
-        gw += polyLength(p);
-    for (const auto& p : dry)
-        gd += polyLength(p);
-    double bd = 0;
-    for (const auto& p : mid.pts)
-        bd = std::max(bd, p.x());
-    ShipGrid g;
-    int nx = 0;
-    shipCounts(wetPanels, xFwd - xAft, gw, gd, bd, nx, g.nWet, g.nDry, g.nDeck);
-    std::vector<int> wetRef, dryRef;
-    referenceCounts(mid, g.nWet, g.nDry, wetRef, dryRef);
-    for (int i = 0; i <= nx; ++i) {
-        const double x = i == nx ? xFwd : xAft + (xFwd - xAft) * i / nx;
-        g.x.push_back(x);
-        g.rows.push_back(sectionRows(station(x), g.nWet, g.nDry, wetRef, dryRef));
-    }
-    return hullFromGrid(g, name);
 }
 
 /// Scales z of every vertex below the waterline so that the volume becomes `target`.
@@ -543,7 +197,8 @@ PanelMesh makeCylinder(double radius, double draft, double freeboard, int wetPan
     return clipAtWaterline(mirrorY(half, 0.0));
 }
 
-PanelMesh makeBox(double length, double beam, double draft, double freeboard, int wetPanels)
+PanelMesh makeBox(double length, double beam, double draft, double freeboard, int wetPanels,
+                  const GapGrading& grading)
 {
     requirePositive(length, "box length");
     requirePositive(beam, "box beam");
@@ -560,10 +215,11 @@ PanelMesh makeBox(double length, double beam, double draft, double freeboard, in
     // Wet area L(B + 2T) + 2BT ~ wetPanels h^2; the generic ship counts use the half girth.
     return shipFromSections(station, -0.5 * length, 0.5 * length, 0.0, wetPanels,
                             "box " + std::to_string(length) + " x " + std::to_string(beam) + " x " +
-                                std::to_string(draft));
+                                std::to_string(draft),
+                            grading);
 }
 
-PanelMesh makeWigley(const WigleyParameters& w, int wetPanels)
+PanelMesh makeWigley(const WigleyParameters& w, int wetPanels, const GapGrading& grading)
 {
     requirePositive(w.length, "Wigley length");
     requirePositive(w.beam, "Wigley beam");
@@ -588,7 +244,7 @@ PanelMesh makeWigley(const WigleyParameters& w, int wetPanels)
         return s;
     };
     return shipFromSections(station, -0.5 * w.length, 0.5 * w.length, 0.0, wetPanels,
-                            "Wigley L=" + std::to_string(w.length));
+                            "Wigley L=" + std::to_string(w.length), grading);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -765,6 +421,17 @@ double frigateBilgeRadius()
 }
 } // namespace
 
+GapGrading demoFrigateGrading()
+{
+    GapGrading g;
+    g.panelSize = 0.6;
+    g.centreX = 0.0;
+    g.halfLength = 7.5;
+    g.depth = 1.0;
+    g.growth = 1.5;
+    return g;
+}
+
 PanelMesh makeFrigate(int wetPanels, const DemoHullParameters& dp)
 {
     panelsArg(wetPanels);
@@ -798,7 +465,8 @@ PanelMesh makeFrigate(int wetPanels, const DemoHullParameters& dp)
         }
         return s;
     };
-    PanelMesh m = shipFromSections(station, -0.5 * L, 0.5 * L, 0.0, wetPanels, "generic frigate");
+    PanelMesh m = shipFromSections(station, -0.5 * L, 0.5 * L, 0.0, wetPanels, "generic frigate",
+                                   dp.grading.value_or(demoFrigateGrading()));
     return matchVolume(m, mass / dp.rho);
 }
 
@@ -830,7 +498,8 @@ PanelMesh makeRhib(int wetPanels, const DemoHullParameters& dp)
         s.pts.emplace_back(yc + (F - zc) * std::tan(degToRad(12.0)), F);
         return s;
     };
-    PanelMesh m = shipFromSections(station, -0.5 * L, 0.5 * L, -0.2 * L, wetPanels, "RHIB");
+    PanelMesh m = shipFromSections(station, -0.5 * L, 0.5 * L, -0.2 * L, wetPanels, "RHIB",
+                                   dp.grading.value_or(GapGrading{}));
     return matchVolume(m, mass / dp.rho);
 }
 

@@ -20,24 +20,62 @@
 // - frigate, rhib: the demo vessels of the bundled study; particulars in
 //   resources/hulls/README.md. Their displacement is matched exactly (to rounding) by
 //   scaling the depth of the wet part of the hull.
+//
+// Grading toward a gap (box, Wigley, frigate, RHIB; GapGrading below): a hull meant to lie
+// alongside another (the frigate with its boat) needs panels smaller than the gap on the side
+// facing it, or the panel method misrepresents the flow in the gap (bem::checkPlacement warns
+// when the closest panel centroids of two bodies are nearer than the larger panel's size). The
+// grading refines a band of the hull on BOTH sides (the mesh stays exactly y-symmetric, so the
+// hull alone is still solved with its mirror plane) and grows the panels smoothly away from it.
+// `wetPanels` keeps its meaning: the size of the panels far from the band (bulk mesh).
 
 #include "mesh/panel_mesh.h"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace davit {
 
+/// Grading of a ship-like hull toward a side-by-side gap. Fine zone: |x − centreX| <=
+/// halfLength and −depth <= z <= 0 (body axes, m), on both sides of the hull. There the station
+/// spacing along x and the steps along each section (arc length) are at most panelSize, so a
+/// panel's √area is at most panelSize up to the hull's longitudinal slope (√(1 + (dy/dx)²)).
+/// Away from the zone the wanted size is h = min(h_bulk, panelSize + ln(growth) · d), d the
+/// distance (m, in x and z) from the zone: neighbouring steps grow by at most the factor
+/// `growth`, up to the size of the ungraded mesh of the same `wetPanels` (h_bulk: station spacing
+/// L / n_x along x, wet girth / n_wet along each section). Stations whose rows differ in number
+/// are joined by a strip of quads and triangles (no hanging vertices; the waterline z = 0 and
+/// the corners stay rows). The dry part keeps the bulk rows (it is not in the panel method).
+/// panelSize = 0: no grading, the mesh is bit-identical to the generator without it.
+/// Throws InputError for a parameter out of range (panelSize < 0, halfLength or depth < 0,
+/// growth outside (1, 2]) or a grading that would give more than 20 000 stations.
+struct GapGrading {
+    double panelSize = 0.0;  ///< m; 0 = no grading
+    double centreX = 0.0;    ///< m, x of the band's centre (e.g. the crane tip)
+    double halfLength = 7.5; ///< m, half length of the band along x
+    double depth = 1.0;      ///< m, fine from the waterline down to z = −depth
+    double growth = 1.5;     ///< largest ratio of neighbouring steps, 1 < growth <= 2
+};
+
+/// The demo frigate's grading (resources/hulls/frigate.gdf): 0.6 m panels over |x| <= 7.5 m
+/// (the crane tip is at x = 0; the 9.35 m RHIB with 2.8 m to spare either way) down to 1 m
+/// below the waterline (1.5 boat drafts), growth 1.5. Reasons in docs/validation.md ("Demo
+/// pair meshes graded toward the gap").
+GapGrading demoFrigateGrading();
+
 PanelMesh makeHemisphere(double radius, int wetPanels = 1000);
 PanelMesh makeCylinder(double radius, double draft, double freeboard, int wetPanels = 600);
-PanelMesh makeBox(double length, double beam, double draft, double freeboard, int wetPanels = 600);
+PanelMesh makeBox(double length, double beam, double draft, double freeboard, int wetPanels = 600,
+                  const GapGrading& grading = {});
 
 struct WigleyParameters {
     double length = 100.0, beam = 10.0, draft = 6.25; ///< Wigley I: L/B = 10, B/T = 1.6
     double c1 = 0.2, c2 = 0.0, c3 = 1.0;
     double freeboard = 3.0;
 };
-PanelMesh makeWigley(const WigleyParameters& p = {}, int wetPanels = 1000);
+PanelMesh makeWigley(const WigleyParameters& p = {}, int wetPanels = 1000,
+                     const GapGrading& grading = {});
 
 /// S175 from a ShipX .mgf offsets file (default: resources/hulls/s175/...mgf).
 /// `draft` is measured from the baseline of the offsets.
@@ -61,6 +99,9 @@ ShipOffsets readMgf(const std::filesystem::path& path);
 struct DemoHullParameters {
     double displacement = 0; ///< kg; 0 = the demo value (frigate 3 713 000, RHIB 7 242)
     double rho = 1025.0;
+    /// Grading toward the gap; unset = the demo mesh's (frigate: demoFrigateGrading(), RHIB:
+    /// none, its 0.2-0.4 m panels are already well below the gap); GapGrading{} = ungraded.
+    std::optional<GapGrading> grading;
 };
 PanelMesh makeFrigate(int wetPanels = 1400, const DemoHullParameters& p = {});
 PanelMesh makeRhib(int wetPanels = 400, const DemoHullParameters& p = {});

@@ -90,6 +90,7 @@ private slots:
     void particularsAndRollDamping();
     void radiiInertiaTensorSwitch();
     void generatedBoxRoundTrips();
+    void generatorGradingOption();
     void fileHullRoundTripsWithTransform();
     void tuneRollByGyradius();
     void tuneCancels();
@@ -694,6 +695,35 @@ void TestEditors::generatedBoxRoundTrips()
     QCOMPARE(third.importedHulls().size(), std::size_t(1));
     QCOMPARE(QDir(dir.path()).entryList({QStringLiteral("*.gdf")}).size(), 1);
     QVERIFY(w.waitIdle(60000));
+}
+
+void TestEditors::generatorGradingOption()
+{
+    // The dialog's grading option is the core's GapGrading (issue 16): the frigate's form
+    // defaults to the demo mesh's grading (the same panels as makeFrigate()), "grade" 0 gives
+    // the uniform mesh, and the box takes a band through its form.
+    QVERIFY(hullGeneratorParameters(QStringLiteral("frigate")).contains(QStringLiteral("grade")));
+    QCOMPARE(generateHull(QStringLiteral("frigate"), {}).nPanels(), davit::makeFrigate().nPanels());
+    davit::DemoHullParameters uniform;
+    uniform.grading = davit::GapGrading{};
+    QCOMPARE(generateHull(QStringLiteral("frigate"), {{QStringLiteral("grade"), 0.0}}).nPanels(),
+             davit::makeFrigate(1400, uniform).nPanels());
+    QVERIFY(hullGeneratorDescription(QStringLiteral("frigate"), {})
+                .contains(QStringLiteral("grade 0.6 m")));
+    davit::GapGrading g;
+    g.panelSize = 0.5;
+    g.halfLength = 2.0;
+    const QMap<QString, double> box{{QStringLiteral("grade"), 0.5},
+                                    {QStringLiteral("grade_half_length"), 2.0}};
+    QCOMPARE(generateHull(QStringLiteral("box"), box).nPanels(),
+             davit::makeBox(10.0, 5.0, 2.0, 2.0, 600, g).nPanels());
+    QVERIFY(davit::makeBox(10.0, 5.0, 2.0, 2.0, 600, g).nPanels() >
+            davit::makeBox(10.0, 5.0, 2.0, 2.0, 600).nPanels());
+    // Out of range in the form: the core's error, no hull.
+    QVERIFY_THROWS_EXCEPTION(
+        davit::InputError,
+        generateHull(QStringLiteral("box"),
+                     {{QStringLiteral("grade"), 0.5}, {QStringLiteral("grade_growth"), 3.0}}));
 }
 
 void TestEditors::fileHullRoundTripsWithTransform()

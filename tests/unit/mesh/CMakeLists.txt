@@ -12,3 +12,10 @@ if(TARGET davit-cli)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_files.cmake)
   set_tests_properties(cli_mesh_bad_files PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+
+# Hulls graded toward a gap (issue 16): sizes in the fine zone, growth ratio, symmetry,
+# displacement; the demo pair placed like the demo study passes the narrow-gap check.
+davit_add_test(NAME test_generators_graded SOURCES test_generators_graded.cpp LIBS davit_mesh
+               LABELS unit)
+davit_add_test(NAME test_demo_gap_placement SOURCES test_demo_gap_placement.cpp
+               LIBS davit_study davit_hydro davit_mesh LABELS unit)

@@ -128,7 +128,12 @@ private slots:
         QVERIFY(std::abs(1025.0 * f.volume - 3713.0e3) / 3713.0e3 < 1e-9);
         const Hydrostatics r = computeHydrostatics(makeRhib());
         QVERIFY(std::abs(1025.0 * r.volume - 7242.0) / 7242.0 < 1e-9);
-        const int nf = makeFrigate().count(PanelKind::WetHull);
+        // The ranges are those of the bulk meshes: the frigate's gap band (issue 16,
+        // demoFrigateGrading) comes on top and is held to the pair's unknowns budget by
+        // test_generators_graded.
+        DemoHullParameters bulk;
+        bulk.grading = GapGrading{};
+        const int nf = makeFrigate(1400, bulk).count(PanelKind::WetHull);
         const int nr = makeRhib().count(PanelKind::WetHull);
         QVERIFY2(nf >= 1200 && nf <= 1600, qPrintable(QString::number(nf)));
         QVERIFY2(nr >= 300 && nr <= 500, qPrintable(QString::number(nr)));
