@@ -710,10 +710,11 @@ void TestEditors::generatorGradingOption()
              davit::makeFrigate(1400, uniform).nPanels());
     QVERIFY(hullGeneratorDescription(QStringLiteral("frigate"), {})
                 .contains(QStringLiteral("grade 0.6 m")));
+    // (the default box's 600 wet panels are about 0.43 m: a 0.2 m band refines it)
     davit::GapGrading g;
-    g.panelSize = 0.5;
+    g.panelSize = 0.2;
     g.halfLength = 2.0;
-    const QMap<QString, double> box{{QStringLiteral("grade"), 0.5},
+    const QMap<QString, double> box{{QStringLiteral("grade"), 0.2},
                                     {QStringLiteral("grade_half_length"), 2.0}};
     QCOMPARE(generateHull(QStringLiteral("box"), box).nPanels(),
              davit::makeBox(10.0, 5.0, 2.0, 2.0, 600, g).nPanels());
