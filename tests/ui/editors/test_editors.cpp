@@ -241,8 +241,11 @@ void TestEditors::appendagesAndPoints()
     auto* kind = e->findChild<QComboBox*>(QStringLiteral("vesselAppendageKind"));
     auto* add = e->findChild<QPushButton*>(QStringLiteral("vesselAddAppendage"));
     QVERIFY(table && kind && add);
-    const int rows0 = table->rowCount(); // the RHIB's two propellers
-    QCOMPARE(rows0, 2);
+    // The RHIB's two outboards: their lower units (rudders) and their propellers
+    // (resources/vessels/rhib.json).
+    const int rows0 = table->rowCount();
+    QCOMPARE(rows0, 4);
+    QCOMPARE(doc->vessel(VesselRole::Boat).appendages.rudders.size(), std::size_t(2));
 
     kind->setCurrentIndex(0); // bilge keel pair
     add->click();
