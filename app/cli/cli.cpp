@@ -1,7 +1,11 @@
 #include "cli/cli.h"
 
+#include "base/error.h"
+#include "base/text.h"
+
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -23,15 +27,41 @@ void onSigint(int)
     g_sigint.store(true);
 }
 
+/// True when `s` is a number (possibly not finite: "1e999", "inf", "nan").
 bool parseDouble(const std::string& s, double& out)
 {
-    if (s.empty())
+    if (s.empty() || std::isspace(static_cast<unsigned char>(s[0])))
         return false;
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
-    return end && *end == '\0' && std::isfinite(out);
+    return end && *end == '\0';
+}
+
+std::string show(const std::string& s)
+{
+    return printable(s, 40);
+}
+
+void requireFinite(const std::string& what, const std::string& text, double v)
+{
+    if (!std::isfinite(v))
+        throw InputError(what + " is not a finite number", "'" + show(text) + "'",
+                         "a finite number (|x| < 1.8e308)", "give an ordinary number");
 }
 } // namespace
+
+void checkRange(const std::string& what, double value, const Range& r)
+{
+    const bool ok =
+        std::isfinite(value) && (r.lowOpen ? value > r.lo : value >= r.lo) && value <= r.hi;
+    if (!ok) {
+        const std::string unit = *r.unit ? std::string(" ") + r.unit : std::string();
+        throw InputError(what + " is out of range", formatNumber(value) + unit,
+                         formatNumber(r.lo) + (r.lowOpen ? " < x <= " : " <= x <= ") +
+                             formatNumber(r.hi) + unit,
+                         r.fix);
+    }
+}
 
 void registerCommand(const Command& command)
 {
@@ -91,8 +121,17 @@ std::optional<double> Args::number(const std::string& name)
         return std::nullopt;
     double d = 0;
     if (!parseDouble(*v, d))
-        throw UsageError("option " + name + " needs a number, got '" + *v + "'");
+        throw UsageError("option " + name + " needs a number, got '" + show(*v) + "'");
+    requireFinite("option " + name, *v, d);
     return d;
+}
+
+std::optional<double> Args::number(const std::string& name, const Range& range)
+{
+    const auto v = number(name);
+    if (v)
+        checkRange("option " + name, *v, range);
+    return v;
 }
 
 std::vector<std::string> Args::finish() const
@@ -104,34 +143,53 @@ std::vector<std::string> Args::finish() const
     return m_tokens;
 }
 
-std::vector<double> parseNumberList(const std::string& text, const std::string& optionName)
+std::vector<double> parseNumberList(const std::string& text, const std::string& optionName,
+                                    const Range* range)
 {
     std::vector<double> out;
     const auto bad = [&](const std::string& why) {
-        return UsageError(optionName + " '" + text + "': " + why +
+        return UsageError(optionName + " '" + show(text) + "': " + why +
                           " (give a list like 0.5,1.0,1.5 or a range a:b:n)");
+    };
+    const auto tooMany = [&](const std::string& count) {
+        return InputError(optionName + " has too many values", count,
+                          "at most " + std::to_string(kMaxListValues),
+                          "give fewer values or a coarser range a:b:n");
+    };
+    const auto take = [&](double v, const std::string& token) {
+        requireFinite(optionName + " value", token, v);
+        if (range)
+            checkRange(optionName + " value", v, *range);
+        out.push_back(v);
     };
     if (std::count(text.begin(), text.end(), ':') == 2) {
         const auto p1 = text.find(':'), p2 = text.find(':', p1 + 1);
         double a = 0, b = 0, n = 0;
         if (!parseDouble(text.substr(0, p1), a) ||
             !parseDouble(text.substr(p1 + 1, p2 - p1 - 1), b) ||
-            !parseDouble(text.substr(p2 + 1), n) || n < 1 || n != std::floor(n) || n > 100000)
+            !parseDouble(text.substr(p2 + 1), n) || !(n >= 1) || n != std::floor(n))
             throw bad("not a range of numbers with a whole count n >= 1");
+        if (n > static_cast<double>(kMaxListValues))
+            throw tooMany(formatNumber(n));
+        requireFinite(optionName + " range start", text.substr(0, p1), a);
+        requireFinite(optionName + " range end", text.substr(p1 + 1, p2 - p1 - 1), b);
         const int count = static_cast<int>(n);
         for (int i = 0; i < count; ++i)
-            out.push_back(count == 1 ? a : a + (b - a) * i / (count - 1));
+            take(count == 1 ? a : a + (b - a) * i / (count - 1), text);
         return out;
     }
+    if (static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) >= kMaxListValues)
+        throw tooMany(std::to_string(std::count(text.begin(), text.end(), ',') + 1));
     std::size_t start = 0;
     while (start <= text.size()) {
         auto end = text.find(',', start);
         if (end == std::string::npos)
             end = text.size();
+        const std::string token = text.substr(start, end - start);
         double d = 0;
-        if (!parseDouble(text.substr(start, end - start), d))
-            throw bad("'" + text.substr(start, end - start) + "' is not a number");
-        out.push_back(d);
+        if (!parseDouble(token, d))
+            throw bad("'" + show(token) + "' is not a number");
+        take(d, token);
         start = end + 1;
     }
     return out;

@@ -5,6 +5,7 @@
 
 #include "base/feedback.h"
 
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,33 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// An allowed interval for a numeric option: lo <= x <= hi (lo < x when lowOpen).
+struct Range {
+    double lo, hi;
+    const char* unit; ///< "m", "rad/s", ... ("" for none)
+    const char* fix;  ///< what to give instead
+    bool lowOpen = false;
+};
+
+// The ranges every command uses for the same quantity (docs/cli.md, "Numbers").
+inline const Range kRhoRange{500.0, 2000.0, "kg/m³", "give the water density, 1025 for sea water"};
+inline const Range kGravityRange{9.0, 10.5, "m/s²", "give the gravity, 9.80665 m/s²"};
+inline const Range kOmegaRange{0.0, 20.0, "rad/s",
+                               "give wave frequencies in rad/s, e.g. 0.2:2.0:19", true};
+inline const Range kHeadingRange{-720.0, 720.0, "deg",
+                                 "give headings in degrees (0 following, 180 head seas)"};
+inline const Range kSpeedKnRange{0.0, 60.0, "kn", "give ship speeds in knots"};
+inline const Range kLengthRange{0.0, 1e4, "m", "give a positive length in metres", true};
+inline const Range kPositionRange{-1e5, 1e5, "m", "give coordinates in metres"};
+inline const Range kAngleRange{-90.0, 90.0, "deg", "give the angle in degrees"};
+inline const Range kPanelsRange{20.0, 20000.0, "panels",
+                                "choose a panel count between 20 and 20000"};
+/// Most values a number list may hold (as the {from, to, step} ranges of a study).
+inline constexpr std::size_t kMaxListValues = 100000;
+
+/// Throws InputError "<what> is out of range (got v unit, limit lo .. hi unit): fix".
+void checkRange(const std::string& what, double value, const Range& range);
+
 /// Command-line tokens after the subcommand name. Options are consumed by name; what is left
 /// after all options are taken are the positionals. finish() rejects unknown options.
 class Args {
@@ -30,8 +58,11 @@ public:
     std::optional<std::string> option(const std::string& name);
     /// All values of a repeated option, in order.
     std::vector<std::string> options(const std::string& name);
-    /// Number-valued option; throws UsageError naming the option when not a number.
+    /// Number-valued option; throws UsageError naming the option when not a number, InputError
+    /// when it is not finite ("1e999", "inf", "nan").
     std::optional<double> number(const std::string& name);
+    /// As number(), and the value must lie in `range` (InputError naming option, value, range).
+    std::optional<double> number(const std::string& name, const Range& range);
     /// Remaining tokens; throws UsageError for a leftover "--option".
     std::vector<std::string> finish() const;
     /// The raw remaining tokens (for commands whose option order matters).
@@ -41,8 +72,11 @@ private:
     std::vector<std::string> m_tokens;
 };
 
-/// Parses "1.0,2.0,3.5" or "a:b:n" (n values from a to b inclusive) into numbers.
-std::vector<double> parseNumberList(const std::string& text, const std::string& optionName);
+/// Parses "1.0,2.0,3.5" or "a:b:n" (n values from a to b inclusive) into numbers: at most
+/// kMaxListValues values, each finite and (when given) within `range`. Syntax errors are
+/// UsageErrors, values out of range or too many values InputErrors.
+std::vector<double> parseNumberList(const std::string& text, const std::string& optionName,
+                                    const Range* range = nullptr);
 
 using CommandFn = int (*)(Args& args);
 

@@ -5,6 +5,7 @@
 
 #include "base/error.h"
 #include "base/log.h"
+#include "base/text.h"
 #include "base/units.h"
 #include "hydro/bem/solver.h"
 #include "hydro/io/hydro_files.h"
@@ -57,11 +58,16 @@ const char* kUsage =
     "                       waterline above the hull's lowest point\n"
     "  --panels N           about N wet panels for a generator (default: the generator's own,\n"
     "                       600 to 1500)\n"
+    "  --lid FILE           the waterplane lid of a hull file as a separate mesh file, in the\n"
+    "                       hull file's axes (moved with it by --draft); a hull file whose\n"
+    "                       panels on z = 0 inside the waterline form a lid is used with that\n"
+    "                       lid (said on stderr); otherwise Davit paves its own\n"
     "OPTIONS:\n"
     "  --omega LIST|a:b:n   wave frequencies, rad/s, > 0 (e.g. 0.2:2.0:37)\n"
     "  --headings DEGLIST   wave headings mu, deg, direction the waves travel (0 following,\n"
     "                       90 travelling to port, 180 head seas); default 0:180:5\n"
-    "  --no-lid             no waterplane lids (irregular frequencies appear)\n"
+    "  --no-lid             no waterplane lids (irregular frequencies appear); refused for a\n"
+    "                       hull file that contains a lid\n"
     "  --no-symmetry        do not exploit mirror symmetry\n"
     "  --no-limits          do not compute A(0) and A(inf)\n"
     "  --rho R --g G        water density (kg/m^3, default 1025) and gravity (m/s^2, 9.80665)\n"
@@ -86,6 +92,7 @@ struct BodySpec {
     std::optional<std::string> at; ///< "x,y,z[,yaw]"
     std::optional<double> draft;
     std::optional<int> panels;
+    std::optional<std::string> lid; ///< separate lid mesh file (hull file's axes)
 };
 
 std::string joinArgs(const std::vector<std::string>& tokens)
@@ -96,11 +103,17 @@ std::string joinArgs(const std::vector<std::string>& tokens)
     return s;
 }
 
-double positive(const std::string& option, double v)
+/// A body option's number: not a number is a usage error, not finite or out of range an
+/// input error naming the option.
+double bodyNumber(const std::string& option, const std::string& text, const cli::Range& range)
 {
-    DAVIT_REQUIRE(std::isfinite(v) && v > 0, option + " must be positive", std::to_string(v), "> 0",
-                  "give a positive value");
-    return v;
+    char* end = nullptr;
+    const double d = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || std::isspace(static_cast<unsigned char>(text[0])))
+        throw cli::UsageError("option " + option + " needs a number, got '" + printable(text) +
+                              "'");
+    cli::checkRange("option " + option, d, range);
+    return d;
 }
 
 /// Splits the tokens into global options (taken out of `args`) and the bodies with their
@@ -135,26 +148,26 @@ std::vector<BodySpec> parseBodies(std::vector<std::string>& tokens)
             b.at = get(name);
         } else if (name == "--draft") {
             auto& b = bodyOption(name);
-            const std::string v = get(name);
-            char* end = nullptr;
-            const double d = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end != '\0')
-                throw cli::UsageError("option --draft needs a number, got '" + v + "'");
-            b.draft = positive("--draft", d);
+            b.draft = bodyNumber("--draft", get(name), cli::kLengthRange);
+        } else if (name == "--lid") {
+            auto& b = bodyOption(name);
+            if (b.lid)
+                throw cli::UsageError("--lid given twice for " + b.mesh);
+            b.lid = get(name);
         } else if (name == "--panels") {
             auto& b = bodyOption(name);
             const std::string v = get(name);
             char* end = nullptr;
             const long n = std::strtol(v.c_str(), &end, 10);
             if (v.empty() || *end != '\0')
-                throw cli::UsageError("option --panels needs a whole number, got '" + v + "'");
-            DAVIT_REQUIRE(n >= 20 && n <= 20000, "--panels is out of range", v, "20..20000",
-                          "choose a panel count between 20 and 20000");
+                throw cli::UsageError("option --panels needs a whole number, got '" + printable(v) +
+                                      "'");
+            cli::checkRange("option --panels", static_cast<double>(n), cli::kPanelsRange);
             b.panels = static_cast<int>(n);
         } else if (t.size() > 1 && t[0] == '-' && !std::isdigit(static_cast<unsigned char>(t[1]))) {
             throw cli::UsageError("unknown option " + t);
         } else {
-            bodies.push_back(BodySpec{t, std::nullopt, std::nullopt, std::nullopt});
+            bodies.push_back(BodySpec{t, std::nullopt, std::nullopt, std::nullopt, std::nullopt});
         }
     }
     if (bodies.empty())
@@ -165,11 +178,13 @@ std::vector<BodySpec> parseBodies(std::vector<std::string>& tokens)
 /// "x,y,z[,yawDeg]" -> position (m) and yaw (rad).
 std::pair<Eigen::Vector3d, double> parsePlacement(const std::string& text)
 {
-    const std::vector<double> v = cli::parseNumberList(text, "--at");
+    const std::vector<double> v = cli::parseNumberList(text, "--at", &cli::kPositionRange);
     if (v.size() != 3 && v.size() != 4)
-        throw cli::UsageError("--at '" + text + "': give x,y,z or x,y,z,yawDeg");
-    DAVIT_REQUIRE(std::abs(v[2]) < 1e3, "--at z is unreasonable", text, "|z| < 1000 m",
+        throw cli::UsageError("--at '" + printable(text) + "': give x,y,z or x,y,z,yawDeg");
+    DAVIT_REQUIRE(std::abs(v[2]) < 1e3, "--at z is unreasonable", printable(text), "|z| < 1000 m",
                   "the reference point lies on the calm waterline: use z = 0");
+    if (v.size() == 4)
+        cli::checkRange("--at yaw", v[3], cli::kHeadingRange);
     return {Eigen::Vector3d(v[0], v[1], v[2]), v.size() == 4 ? degToRad(v[3]) : 0.0};
 }
 
@@ -190,7 +205,8 @@ std::pair<std::string, std::map<std::string, double>> parseGenerator(const std::
         char* stop = nullptr;
         const double v = eq == std::string::npos ? 0.0 : std::strtod(kv.c_str() + eq + 1, &stop);
         if (eq == std::string::npos || eq + 1 >= kv.size() || *stop != '\0' || !std::isfinite(v))
-            throw InputError("generator parameter '" + kv + "' of '" + text + "' is not key=number",
+            throw InputError("generator parameter '" + printable(kv) + "' of '" + printable(text) +
+                                 "' is not key=number",
                              {}, {}, "write e.g. box:length=12,beam=4");
         g.second[kv.substr(0, eq)] = v;
         start = end + 1;
@@ -211,14 +227,15 @@ PanelMesh generatorHull(const std::string& name, const std::map<std::string, dou
         const double v = it == p.end() ? fallback : it->second;
         if (it != p.end())
             p.erase(it);
-        DAVIT_REQUIRE(v > 0, name + " parameter " + key + " must be positive", std::to_string(v),
-                      "> 0 m", "give a positive length");
+        cli::checkRange(name + " parameter " + key, v, cli::kLengthRange);
         return v;
     };
     const auto noDraft = [&](const char* why) {
-        DAVIT_REQUIRE(!s.draft, "--draft does not apply to " + name, std::to_string(*s.draft), {},
+        DAVIT_REQUIRE(!s.draft, "--draft does not apply to " + name, formatNumber(*s.draft), {},
                       why);
     };
+    DAVIT_REQUIRE(!s.lid, "--lid applies to hull files only", name, {},
+                  "generators get Davit's own lid; drop --lid");
     const int panels = s.panels.value_or(0);
     const auto n = [&](int fallback) { return panels > 0 ? panels : fallback; };
     PanelMesh hull;
@@ -255,9 +272,13 @@ PanelMesh generatorHull(const std::string& name, const std::map<std::string, dou
         hull = name == "frigate" ? makeFrigate(n(1400)) : makeRhib(n(400));
         std::snprintf(buf, sizeof buf, "demo %s", name.c_str());
     }
-    if (!p.empty())
-        throw InputError("unknown parameter '" + p.begin()->first + "' for generator " + name, {},
-                         {}, "see davit-cli hydro --help for each generator's parameters");
+    if (!p.empty()) {
+        const std::vector<std::string> known = {"radius", "length", "beam", "freeboard"};
+        const std::string near = closestName(p.begin()->first, known);
+        throw InputError("unknown parameter '" + printable(p.begin()->first) + "' for generator " +
+                             name + (near.empty() ? "" : " (did you mean '" + near + "'?)"),
+                         {}, {}, "see davit-cli hydro --help for each generator's parameters");
+    }
     source =
         std::string(buf) + ", " + std::to_string(hull.count(PanelKind::WetHull)) + " wet panels";
     if (hull.name.empty())
@@ -272,8 +293,10 @@ PanelMesh buildBodyMesh(const BodySpec& s, bool lid, std::string& source,
     const auto [name, params] = parseGenerator(s.mesh);
     const bool isGenerator =
         std::find(kGenerators.begin(), kGenerators.end(), name) != kGenerators.end();
-    PanelMesh hull;
+    PanelMesh hull, lidMesh;
     HullPosition position;
+    BemBodyOptions options;
+    options.makeLid = lid;
     if (isGenerator) {
         hull = generatorHull(name, params, s, source);
     } else {
@@ -282,26 +305,33 @@ PanelMesh buildBodyMesh(const BodySpec& s, bool lid, std::string& source,
                           std::string("hemisphere, "
                                       "cylinder, box, wigley, s175, frigate, rhib)"));
         const std::filesystem::path path(s.mesh);
-        if (!std::filesystem::exists(path))
-            throw InputError("'" + s.mesh + "' is neither a hull file nor a generator", {}, {},
+        std::error_code ec;
+        if (!std::filesystem::exists(path, ec))
+            throw InputError("'" + printable(s.mesh) + "' is neither a hull file nor a generator",
+                             {}, {},
                              "give an existing .gdf/.dat/.stl file or one of hemisphere, "
                              "cylinder, box, wigley, s175, frigate, rhib");
         hull = readMesh(path);
         if (s.draft)
             position.draft = *s.draft;
-        source = "file " + s.mesh + (s.draft ? ", draft " + std::to_string(*s.draft) + " m" : "");
+        source = "file " + s.mesh + (s.draft ? ", draft " + formatNumber(*s.draft) + " m" : "");
         if (hull.name.empty())
             hull.name = path.stem().string();
+        options.hullName = s.mesh;
+        if (s.lid) {
+            lidMesh = readMesh(*s.lid);
+            options.lid = &lidMesh;
+            options.lidName = *s.lid;
+        }
     }
-    PanelMesh mesh;
-    if (lid) {
-        BemBody b = prepareBodyForBem(hull, position);
-        for (const auto& w : b.warnings)
-            warnings.push_back(s.mesh + ": " + w);
-        mesh = std::move(b.mesh);
-    } else {
-        mesh = positionAndClip(hull, position).select({PanelKind::WetHull});
-    }
+    BemBody b = prepareBodyForBem(hull, position, options);
+    for (const auto& w : b.warnings)
+        warnings.push_back(s.mesh + ": " + w);
+    for (const auto& n : b.notes)
+        std::fprintf(stderr, "note: %s\n", n.c_str());
+    if (b.lidSource != LidSource::Generated)
+        source += std::string(", lid ") + toString(b.lidSource);
+    PanelMesh mesh = std::move(b.mesh);
     DAVIT_REQUIRE(mesh.count(PanelKind::WetHull) > 0, "the hull has no wet panels", s.mesh, {},
                   "check --draft: the hull must reach below the waterline z = 0");
     mesh.name = hull.name;
@@ -322,33 +352,25 @@ int runHydro(cli::Args& args)
     if (!outText)
         throw cli::UsageError("--out is required");
     HydroOptions options;
-    options.omegas = cli::parseNumberList(*omegaText, "--omega");
+    options.omegas = cli::parseNumberList(*omegaText, "--omega", &cli::kOmegaRange);
     // (option() consumes the option: read it once, for the run and for run.json's settings)
     const std::string headingsText = args.option("--headings").value_or("0:180:5");
-    const std::vector<double> headingsDeg = cli::parseNumberList(headingsText, "--headings");
+    const std::vector<double> headingsDeg =
+        cli::parseNumberList(headingsText, "--headings", &cli::kHeadingRange);
     options.useLids = !args.flag("--no-lid");
     options.useSymmetry = !args.flag("--no-symmetry");
     options.computeLimits = !args.flag("--no-limits");
-    options.rho = positive("--rho", args.number("--rho").value_or(kRhoDefault));
-    options.g = positive("--g", args.number("--g").value_or(kGravityDefault));
-    options.gapDamping = args.number("--gap-damping").value_or(0.0);
-    DAVIT_REQUIRE(std::isfinite(options.gapDamping) && options.gapDamping >= 0 &&
-                      options.gapDamping <= 1,
-                  "--gap-damping is out of range", std::to_string(options.gapDamping), "0..1",
-                  "give a small value such as 0.05, or 0 for no damping lid");
-    if (const auto w = args.number("--gap-width"))
-        options.gapWidth = positive("--gap-width", *w);
-    if (const auto h = args.number("--gap-panel-size"))
-        options.gapPanelSize = positive("--gap-panel-size", *h);
-    for (double w : options.omegas)
-        DAVIT_REQUIRE(std::isfinite(w) && w > 0, "every --omega must be positive",
-                      std::to_string(w) + " rad/s", "> 0 rad/s",
-                      "give frequencies in rad/s, e.g. --omega 0.2:2.0:19");
-    for (double h : headingsDeg) {
-        DAVIT_REQUIRE(std::isfinite(h) && std::abs(h) <= 720, "--headings must be degrees",
-                      std::to_string(h), "-720..720", "give headings in degrees, e.g. 180,135");
+    options.rho = args.number("--rho", cli::kRhoRange).value_or(kRhoDefault);
+    options.g = args.number("--g", cli::kGravityRange).value_or(kGravityDefault);
+    const cli::Range gapDampingRange{0.0, 1.0, "",
+                                     "give a small value such as 0.05, or 0 for no damping lid"};
+    options.gapDamping = args.number("--gap-damping", gapDampingRange).value_or(0.0);
+    if (const auto w = args.number("--gap-width", cli::kLengthRange))
+        options.gapWidth = *w;
+    if (const auto h = args.number("--gap-panel-size", cli::kLengthRange))
+        options.gapPanelSize = *h;
+    for (double h : headingsDeg)
         options.headings.push_back(degToRad(h));
-    }
 
     std::vector<BodySpec> specs = parseBodies(args.tokens());
     std::vector<HydroBody> bodies;

@@ -2,6 +2,7 @@
 #include "cli/cli.h"
 
 #include "base/error.h"
+#include "base/text.h"
 #include "base/units.h"
 #include "mesh/generators.h"
 #include "mesh/hydrostatics.h"
@@ -67,22 +68,20 @@ std::string vec(const Eigen::Vector3d& v)
     return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
 }
 
-double requireNumber(Args& a, const std::string& name, double fallback)
-{
-    const auto v = a.number(name);
-    return v ? *v : fallback;
-}
+const cli::Range kScaleRange{0.0, 1e6, "",
+                             "give the factor from file units to metres (0.001 for mm)", true};
+const cli::Range kFreeboardRange{0.0, 1e4, "m", "give a freeboard in metres"};
 
 int runInfo(Args& args)
 {
     const bool json = args.flag("--json");
-    const auto draft = args.number("--draft");
-    const double trim = requireNumber(args, "--trim", 0.0);
-    const double heel = requireNumber(args, "--heel", 0.0);
-    const auto vcg = args.number("--vcg");
-    const double rho = requireNumber(args, "--rho", kRhoDefault);
+    const auto draft = args.number("--draft", cli::kLengthRange);
+    const double trim = args.number("--trim", cli::kAngleRange).value_or(0.0);
+    const double heel = args.number("--heel", cli::kAngleRange).value_or(0.0);
+    const auto vcg = args.number("--vcg", cli::kPositionRange);
+    const double rho = args.number("--rho", cli::kRhoRange).value_or(kRhoDefault);
     MeshLoadOptions lo;
-    lo.scale = requireNumber(args, "--scale", 1.0);
+    lo.scale = args.number("--scale", kScaleRange).value_or(1.0);
     const auto pos = args.finish();
     if (pos.size() != 1)
         throw UsageError("mesh info needs exactly one FILE");
@@ -93,10 +92,24 @@ int runInfo(Args& args)
         hp.draft = *draft;
     hp.trimRad = degToRad(trim);
     hp.heelRad = degToRad(heel);
-    PanelMesh m = positionAndClip(hull, hp);
+    const PanelMesh clipped = positionAndClip(hull, hp);
+    // Lid panels found in the file (mesh/waterline.h) are reported, never checked as hull.
+    const int lidPanels = clipped.count(PanelKind::Lid);
+    PanelMesh m = clipped.select({PanelKind::WetHull, PanelKind::DryHull});
+    DAVIT_REQUIRE(m.count(PanelKind::WetHull) > 0,
+                  "'" + pos[0] + "' has no panels below the waterline", "0 wet panels", "> 0",
+                  "give --draft (the waterline's height above the keel), or check the z axis");
     const MeshCheckReport rep = checkMesh(m);
     std::vector<std::string> warnings = rep.warnings();
     const Hydrostatics h = computeHydrostatics(m);
+    DAVIT_REQUIRE(h.volume > 0, "the wetted surface of '" + pos[0] + "' encloses no volume",
+                  formatNumber(h.volume) + " m³", "> 0",
+                  "check the draft and that the hull is closed below the waterline");
+    const std::string lidText =
+        lidPanels > 0 ? std::to_string(lidPanels) +
+                            " lid panels at z = 0 in the file: used as the lid by hydro, vessel "
+                            "and run (not part of the hull)"
+                      : std::string("none in the file (hydro, vessel and run pave their own)");
     const double zG = vcg ? *vcg : h.centreOfBuoyancy.z();
     const std::string vcgSource = vcg ? "given (--vcg)" : "centre of buoyancy (no --vcg given)";
     const double gm = metacentricHeightT(h, zG), gml = metacentricHeightL(h, zG);
@@ -107,11 +120,12 @@ int runInfo(Args& args)
     if (json) {
         std::ostringstream o;
         o << "{\n  \"file\": " << jsonString(pos[0]) << ",\n  \"panels\": " << hull.nPanels()
-          << ",\n  \"panels_after_clipping\": " << m.nPanels()
+          << ",\n  \"panels_after_clipping\": " << m.nPanels() + lidPanels
           << ",\n  \"wet_panels\": " << m.count(PanelKind::WetHull)
           << ",\n  \"dry_panels\": " << m.count(PanelKind::DryHull)
-          << ",\n  \"vertices\": " << m.nVertices() << ",\n  \"extents\": {\"min\": " << vec(lo3)
-          << ", \"max\": " << vec(hi3) << "},\n  \"volume\": " << num(h.volume)
+          << ",\n  \"lid_panels\": " << lidPanels << ",\n  \"vertices\": " << m.nVertices()
+          << ",\n  \"extents\": {\"min\": " << vec(lo3) << ", \"max\": " << vec(hi3)
+          << "},\n  \"volume\": " << num(h.volume)
           << ",\n  \"volumes_xyz\": " << vec({h.volumeX, h.volumeY, h.volumeZ})
           << ",\n  \"closure_error\": " << num(h.closureError)
           << ",\n  \"displacement_kg\": " << num(rho * h.volume)
@@ -132,8 +146,9 @@ int runInfo(Args& args)
     }
     std::printf("file               %s\n", pos[0].c_str());
     std::printf("panels             %d in the file, %d after clipping (%d wet, %d dry)\n",
-                hull.nPanels(), m.nPanels(), m.count(PanelKind::WetHull),
+                hull.nPanels(), m.nPanels() + lidPanels, m.count(PanelKind::WetHull),
                 m.count(PanelKind::DryHull));
+    std::printf("lid                %s\n", lidText.c_str());
     std::printf("extents            x %.4f .. %.4f, y %.4f .. %.4f, z %.4f .. %.4f m\n", lo3.x(),
                 hi3.x(), lo3.y(), hi3.y(), lo3.z(), hi3.z());
     std::printf("volume             %.6g m³ (x/y/z integrals %.8g / %.8g / %.8g, spread %.2e)\n",
@@ -154,9 +169,9 @@ int runInfo(Args& args)
 int runConvert(Args& args)
 {
     MeshLoadOptions lo;
-    lo.scale = requireNumber(args, "--scale", 1.0);
+    lo.scale = args.number("--scale", kScaleRange).value_or(1.0);
     if (const auto t = args.option("--translate")) {
-        const auto v = cli::parseNumberList(*t, "--translate");
+        const auto v = cli::parseNumberList(*t, "--translate", &cli::kPositionRange);
         if (v.size() != 3)
             throw UsageError("--translate needs X,Y,Z");
         lo.translation = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -179,9 +194,12 @@ int runGenerate(Args& args)
     auto out = args.option("-o");
     if (!out)
         out = args.option("--output");
-    const auto radius = args.number("--radius"), length = args.number("--length"),
-               beam = args.number("--beam"), draft = args.number("--draft"),
-               freeboard = args.number("--freeboard"), panels = args.number("--panels");
+    const auto radius = args.number("--radius", cli::kLengthRange),
+               length = args.number("--length", cli::kLengthRange),
+               beam = args.number("--beam", cli::kLengthRange),
+               draft = args.number("--draft", cli::kLengthRange),
+               freeboard = args.number("--freeboard", kFreeboardRange),
+               panels = args.number("--panels", cli::kPanelsRange);
     const auto pos = args.finish();
     if (pos.size() != 1)
         throw UsageError("mesh generate needs one KIND");

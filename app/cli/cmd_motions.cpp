@@ -3,6 +3,7 @@
 #include "cli/cli.h"
 
 #include "base/error.h"
+#include "base/text.h"
 #include "base/units.h"
 #include "hydro/bem/solver.h"
 #include "hydro/io/atomic_file.h"
@@ -49,14 +50,6 @@ constexpr const char* kUsage =
     "       DIR/motions.txt conventions and warnings\n"
     "Exit codes: 0 ok, 1 bad input, 2 usage.";
 
-std::vector<double> parseAt(const std::string& s)
-{
-    std::vector<double> v = cli::parseNumberList(s, "--at");
-    if (v.size() != 3 && v.size() != 4)
-        throw cli::UsageError("--at needs x,y,z or x,y,z,yawDeg");
-    return v;
-}
-
 struct Placed {
     Vessel vessel;
     PreparedVessel prepared;
@@ -67,6 +60,27 @@ struct Placed {
         return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * pWater + position;
     }
 };
+
+std::vector<double> parseAt(const std::string& s)
+{
+    std::vector<double> v = cli::parseNumberList(s, "--at", &cli::kPositionRange);
+    if (v.size() != 3 && v.size() != 4)
+        throw cli::UsageError("--at needs x,y,z or x,y,z,yawDeg");
+    if (v.size() == 4)
+        cli::checkRange("--at yaw", v[3], cli::kHeadingRange);
+    return v;
+}
+
+/// Reads and prepares a vessel for motions: it must be statically stable (vessel_hydro.h).
+Placed loadPlaced(const std::string& file, double rho, double g)
+{
+    Placed p{readVessel(file), {}, Eigen::Vector3d::Zero(), 0.0};
+    p.prepared = prepareVessel(p.vessel, rho, g);
+    checkStaticStability(p.vessel, p.prepared);
+    for (const std::string& n : p.prepared.notes)
+        std::fprintf(stderr, "note: %s\n", n.c_str());
+    return p;
+}
 
 int runMotions(cli::Args& args)
 {
@@ -85,23 +99,27 @@ int runMotions(cli::Args& args)
         throw cli::UsageError("motions needs --speeds-kn, --headings, --omega and --out");
     if (at && !with)
         throw cli::UsageError("--at needs --with");
-    const std::vector<double> speedsKn = cli::parseNumberList(*speedsText, "--speeds-kn");
-    const std::vector<double> headingsDeg = cli::parseNumberList(*headingsText, "--headings");
-    const std::vector<double> omegas = cli::parseNumberList(*omegaText, "--omega");
-    for (double w : omegas)
-        if (!(w > 0.0))
-            throw cli::UsageError("--omega values must be > 0 rad/s");
-    for (double u : speedsKn)
-        if (u < 0.0)
-            throw cli::UsageError("--speeds-kn values must be >= 0");
+    const std::vector<double> speedsKn =
+        cli::parseNumberList(*speedsText, "--speeds-kn", &cli::kSpeedKnRange);
+    const std::vector<double> headingsDeg =
+        cli::parseNumberList(*headingsText, "--headings", &cli::kHeadingRange);
+    const std::vector<double> omegas =
+        cli::parseNumberList(*omegaText, "--omega", &cli::kOmegaRange);
+
+    const double cases = static_cast<double>(speedsKn.size()) *
+                         static_cast<double>(headingsDeg.size()) *
+                         static_cast<double>(omegas.size());
+    if (cases > 1e6)
+        throw InputError("--speeds-kn × --headings × --omega is too many motion cases",
+                         formatNumber(cases), "at most 1e6",
+                         "give fewer speeds, headings or "
+                         "frequencies");
 
     const double rho = kRhoDefault, g = kGravityDefault;
     std::vector<Placed> placed;
-    placed.push_back({readVessel(pos[0]), {}, Eigen::Vector3d::Zero(), 0.0});
-    placed[0].prepared = prepareVessel(placed[0].vessel, rho, g);
+    placed.push_back(loadPlaced(pos[0], rho, g));
     if (with) {
-        Placed b{readVessel(*with), {}, Eigen::Vector3d::Zero(), 0.0};
-        b.prepared = prepareVessel(b.vessel, rho, g);
+        Placed b = loadPlaced(*with, rho, g);
         if (at) {
             const auto v = parseAt(*at);
             b.position = Eigen::Vector3d(v[0], v[1], v[2]);

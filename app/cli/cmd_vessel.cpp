@@ -51,8 +51,10 @@ Analysis analyse(const std::string& path, const std::optional<std::string>& omeg
     Analysis a;
     a.vessel = readVessel(path);
     a.prepared = prepareVessel(a.vessel, kRhoDefault, kGravityDefault);
+    for (const std::string& n : a.prepared.notes)
+        std::fprintf(stderr, "note: %s\n", n.c_str());
     HydroOptions o;
-    o.omegas = omegaText ? cli::parseNumberList(*omegaText, "--omega")
+    o.omegas = omegaText ? cli::parseNumberList(*omegaText, "--omega", &cli::kOmegaRange)
                          : naturalPeriodOmegas(a.vessel, a.prepared, kGravityDefault);
     o.headings = {0.0};
     o.rho = kRhoDefault;
@@ -72,13 +74,11 @@ int runInfo(cli::Args& args)
 {
     const bool json = args.flag("--json");
     const bool quiet = cli::quietRequested(args);
-    const double speedKn = args.number("--speed-kn").value_or(0.0);
+    const double speedKn = args.number("--speed-kn", cli::kSpeedKnRange).value_or(0.0);
     const auto omegaText = args.option("--omega");
     auto pos = args.finish();
     if (pos.size() != 1)
         throw cli::UsageError("vessel info needs exactly one VESSEL.json");
-    if (speedKn < 0.0)
-        throw cli::UsageError("--speed-kn must be >= 0");
     Analysis a = analyse(pos[0], omegaText, quiet);
     const Vessel& v = a.vessel;
     const Hydrostatics& h = a.prepared.hydrostatics;
@@ -138,9 +138,15 @@ int runInfo(cli::Args& args)
                      {"ixx", mp.inertiaAtCog(0, 0)},
                      {"iyy", mp.inertiaAtCog(1, 1)},
                      {"izz", mp.inertiaAtCog(2, 2)}};
-        j["natural_period_heave"] = d.periods.heave;
-        j["natural_period_roll"] = d.periods.roll;
-        j["natural_period_pitch"] = d.periods.pitch;
+        // A mode without positive restoring has no natural period: null, and a warning.
+        const auto period = [](double t) {
+            return std::isfinite(t) ? nlohmann::json(t) : nlohmann::json(nullptr);
+        };
+        j["natural_period_heave"] = period(d.periods.heave);
+        j["natural_period_roll"] = period(d.periods.roll);
+        j["natural_period_pitch"] = period(d.periods.pitch);
+        j["lid"] = toString(a.prepared.lidSource);
+        j["statically_stable"] = staticStability(v, a.prepared).stable();
         j["natural_periods_converged"] = d.periods.converged;
         j["roll_inertia_with_added"] = d.periods.rollInertia;
         j["roll_damping"] = {
@@ -176,9 +182,17 @@ int runInfo(cli::Args& args)
                 a.prepared.bem.count(PanelKind::WetHull), a.prepared.bem.count(PanelKind::Lid));
     std::printf("mass %.1f kg, G (%.3f, %.3f, %.3f) m, radii of gyration (%.3f, %.3f, %.3f) m\n",
                 v.mass, mp.cog.x(), mp.cog.y(), mp.cog.z(), radii.x(), radii.y(), radii.z());
-    std::printf("natural periods incl. added mass: heave %.3f s, roll %.3f s, pitch %.3f s%s\n",
-                d.periods.heave, d.periods.roll, d.periods.pitch,
-                d.periods.converged ? "" : " (NOT converged)");
+    const auto period = [](double t) {
+        char b[32];
+        if (std::isfinite(t))
+            std::snprintf(b, sizeof b, "%.3f s", t);
+        else
+            std::snprintf(b, sizeof b, "none (no restoring)");
+        return std::string(b);
+    };
+    std::printf("natural periods incl. added mass: heave %s, roll %s, pitch %s%s\n",
+                period(d.periods.heave).c_str(), period(d.periods.roll).c_str(),
+                period(d.periods.pitch).c_str(), d.periods.converged ? "" : " (NOT converged)");
     std::printf("roll damping (%s) at %.1f kn, %.1f° amplitude, ω = %.3f rad/s "
                 "(critical %.4g N m s/rad):\n",
                 model, speedKn, radToDeg(v.rollDamping.referenceRollAmplitude), wRoll, critical);
@@ -205,7 +219,9 @@ int runInfo(cli::Args& args)
 int runTune(cli::Args& args)
 {
     const bool quiet = cli::quietRequested(args);
-    const auto target = args.number("--roll-period");
+    const auto target =
+        args.number("--roll-period",
+                    cli::Range{0.0, 100.0, "s", "give the natural roll period in seconds", true});
     const std::string by = args.option("--by").value_or("vcg");
     const auto out = args.option("--out");
     const auto omegaText = args.option("--omega");

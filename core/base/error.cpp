@@ -38,11 +38,20 @@ FileError::FileError(std::string path, long line, std::string problem, std::stri
 {
 }
 
+FileError::FileError(std::string path, long line, std::string problem, std::string value,
+                     std::string limit, std::string fix)
+    : InputError(fileLocation(path, line) + problem, std::move(value), std::move(limit),
+                 std::move(fix)),
+      m_path(std::move(path)), m_line(line)
+{
+}
+
 namespace detail {
 void failAssert(const char* expr, const char* file, int line)
 {
     throw InternalError(std::string("internal check failed: ") + expr + " at " + file + ":" +
-                        std::to_string(line), {}, {}, "please report this as a bug in Davit");
+                            std::to_string(line),
+                        {}, {}, "please report this as a bug in Davit");
 }
 } // namespace detail
 

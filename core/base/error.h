@@ -37,10 +37,13 @@ public:
     using Error::Error;
 };
 
-/// A file that cannot be opened, parsed or written. what() starts with "file:line: ".
+/// A file that cannot be opened, parsed or written, or holds a bad value. what() starts with
+/// "file:line: " (line 0: "file: "), then Error::compose(problem, value, limit, fix).
 class FileError : public InputError {
 public:
     FileError(std::string path, long line, std::string problem, std::string fix = {});
+    FileError(std::string path, long line, std::string problem, std::string value,
+              std::string limit, std::string fix);
     const std::string& path() const noexcept { return m_path; }
     long line() const noexcept { return m_line; }
 

@@ -11,7 +11,10 @@ std::string eigenVersion()
            std::to_string(EIGEN_MINOR_VERSION);
 }
 
-std::string sqliteVersion() { return sqlite3_libversion(); }
+std::string sqliteVersion()
+{
+    return sqlite3_libversion();
+}
 
 std::string openmpVersion()
 {

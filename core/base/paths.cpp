@@ -28,8 +28,8 @@ fs::path resourceDir()
     if (fs::is_directory(DAVIT_SOURCE_RESOURCES))
         return fs::path(DAVIT_SOURCE_RESOURCES);
 #endif
-    throw InputError("Davit's resources folder was not found", exe.string(),
-                     "<prefix>/share/davit", "reinstall Davit or set DAVIT_RESOURCES");
+    throw InputError("Davit's resources folder was not found", exe.string(), "<prefix>/share/davit",
+                     "reinstall Davit or set DAVIT_RESOURCES");
 }
 
 fs::path defaultCachePath()

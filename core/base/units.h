@@ -11,12 +11,32 @@ inline constexpr double kKnot = 0.514444;          ///< m/s per knot (convention
 inline constexpr double kRhoDefault = 1025.0;      ///< sea water density, kg/m³
 inline constexpr double kGravityDefault = 9.80665; ///< m/s²
 
-constexpr double degToRad(double deg) { return deg * kPi / 180.0; }
-constexpr double radToDeg(double rad) { return rad * 180.0 / kPi; }
-constexpr double knotsToMs(double kn) { return kn * kKnot; }
-constexpr double msToKnots(double ms) { return ms / kKnot; }
+/// Plausible ranges checked wherever ρ or g enter (CLI options, studies; docs/cli.md): water
+/// from fresh to dense brine with a wide margin, and gravity on Earth with a wide margin.
+inline constexpr double kRhoMin = 500.0, kRhoMax = 2000.0;     ///< kg/m³
+inline constexpr double kGravityMin = 9.0, kGravityMax = 10.5; ///< m/s²
+
+constexpr double degToRad(double deg)
+{
+    return deg * kPi / 180.0;
+}
+constexpr double radToDeg(double rad)
+{
+    return rad * 180.0 / kPi;
+}
+constexpr double knotsToMs(double kn)
+{
+    return kn * kKnot;
+}
+constexpr double msToKnots(double ms)
+{
+    return ms / kKnot;
+}
 
 /// Deep-water wavenumber k = ω²/g.
-constexpr double deepWaterWavenumber(double omega, double g) { return omega * omega / g; }
+constexpr double deepWaterWavenumber(double omega, double g)
+{
+    return omega * omega / g;
+}
 
 } // namespace davit

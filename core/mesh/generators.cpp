@@ -1,7 +1,9 @@
 #include "mesh/generators.h"
 
 #include "base/error.h"
+#include "base/input_file.h"
 #include "base/paths.h"
+#include "base/text.h"
 #include "base/units.h"
 #include "mesh/hydrostatics.h"
 #include "mesh/lid.h"
@@ -594,9 +596,7 @@ PanelMesh makeWigley(const WigleyParameters& w, int wetPanels)
 // ---------------------------------------------------------------------------------------------
 ShipOffsets readMgf(const fs::path& path)
 {
-    std::ifstream in(path);
-    if (!in)
-        throw FileError(path.string(), 0, "cannot open the offsets file", "check the path");
+    std::istringstream in(readInputFile(path, "offsets file", kTableFileLimit));
     std::vector<std::string> lines;
     for (std::string l; std::getline(in, l);) {
         if (!l.empty() && l.back() == '\r')
@@ -615,7 +615,7 @@ ShipOffsets readMgf(const fs::path& path)
             auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), d);
             if (ec != std::errc() || p != tok.data() + tok.size() || !std::isfinite(d))
                 throw FileError(path.string(), static_cast<long>(i + 1),
-                                "expected a number, found '" + tok + "'");
+                                "expected a number, found '" + printable(tok, 24) + "'");
             v.push_back(d);
         }
         if (v.size() != want)

@@ -1,6 +1,7 @@
 #include "mesh/hydrostatics.h"
 
 #include "base/error.h"
+#include "base/text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +59,7 @@ Hydrostatics computeHydrostatics(const PanelMesh& mesh)
     h.volume = (vx + vy + vz) / 3.0;
     const double vmax = std::max({vx, vy, vz}), vmin = std::min({vx, vy, vz});
     h.closureError = h.volume != 0 ? (vmax - vmin) / std::abs(h.volume)
-                                   : std::numeric_limits<double>::infinity();
+                                   : (vmax == vmin ? 0.0 : std::numeric_limits<double>::infinity());
     if (vx != 0)
         h.centreOfBuoyancy.x() = mx / (2 * vx);
     if (vy != 0)
@@ -80,6 +81,18 @@ Hydrostatics computeHydrostatics(const PanelMesh& mesh)
     }
     h.lower = lo;
     h.upper = hi;
+    const double integrals[] = {vx, vy,  vz,  mx,  my,  mz,    a0,   ax,
+                                ay, axx, ayy, axy, wet, h.bmT, h.bmL};
+    bool finite = h.centreOfBuoyancy.allFinite() && h.waterplaneCentroid.allFinite();
+    for (double v : integrals)
+        finite = finite && std::isfinite(v);
+    if (!finite) {
+        const double reach = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
+        throw InputError("the hydrostatics of '" + mesh.name + "' overflow (not finite)",
+                         "coordinates up to " + formatNumber(reach) + " m",
+                         "|coordinate| well below 1e77 m (the 4th power must stay finite)",
+                         "check the file's units (ULEN, --scale) and the draft");
+    }
     return h;
 }
 

@@ -32,7 +32,8 @@ namespace davit {
 struct Hydrostatics {
     double volumeX = 0, volumeY = 0, volumeZ = 0; ///< the three volume integrals, m³
     double volume = 0;                            ///< their mean, m³
-    double closureError = 0;                      ///< (max - min) / |mean| of the three volumes
+    double closureError =
+        0; ///< (max - min) / |mean| of the three volumes (inf: mean 0, spread > 0)
     Eigen::Vector3d centreOfBuoyancy = Eigen::Vector3d::Zero();   ///< m, body axes
     double wettedArea = 0;                                        ///< m²
     double waterplaneArea = 0;                                    ///< Awp, m²
@@ -44,7 +45,9 @@ struct Hydrostatics {
                     upper = Eigen::Vector3d::Zero(); ///< wet bounds
 };
 
-/// Hydrostatics of the WetHull panels of `mesh` (any other panel kind is ignored).
+/// Hydrostatics of the WetHull panels of `mesh` (any other panel kind is ignored). Throws
+/// InputError when there are no wet panels, or when an integral is not finite (coordinates so
+/// large that their 4th power overflows: a unit error).
 Hydrostatics computeHydrostatics(const PanelMesh& mesh);
 
 /// Transverse and longitudinal metacentric heights for a CoG height zG (m, above the

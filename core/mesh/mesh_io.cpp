@@ -1,6 +1,8 @@
 #include "mesh/mesh_io.h"
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/text.h"
 #include "mesh/mesh_ops.h"
 
 #include <Eigen/Geometry>
@@ -24,28 +26,12 @@ namespace {
 
 std::string readWholeFile(const fs::path& path)
 {
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        throw FileError(path.string(), 0, "mesh file does not exist", "check the path");
-    if (fs::is_directory(path, ec))
-        throw FileError(path.string(), 0, "is a folder, not a mesh file", "give a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw FileError(path.string(), 0, "cannot open the mesh file", "check permissions");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    return readInputFile(path, "mesh file", kMeshFileLimit);
 }
 
-/// A printable, shortened copy of a token for messages (binary garbage becomes '?').
 std::string show(std::string_view tok)
 {
-    std::string s;
-    for (char c : tok.substr(0, 24))
-        s += (static_cast<unsigned char>(c) >= 32 && static_cast<unsigned char>(c) < 127) ? c : '?';
-    if (tok.size() > 24)
-        s += "...";
-    return s;
+    return printable(tok, 24);
 }
 
 /// Lines of a text file with 1-based numbers; tokens split on blanks, tabs and commas.
@@ -199,15 +185,52 @@ void mirrorInPlace(std::vector<Eigen::Vector3d>& verts, std::vector<Panel>& pane
     }
 }
 
+/// The coordinates after the load-time transform must be finite, within kMaxMeshCoordinate
+/// and the mesh at least kMinMeshExtent across: what is outside is a unit error or a stray
+/// vertex, and would overflow or underflow the hydrostatics.
+void checkCoordinates(const std::vector<Eigen::Vector3d>& verts, const MeshLoadOptions& o,
+                      const std::string& name)
+{
+    if (verts.empty())
+        return;
+    const std::string transform =
+        o.scale != 1.0 ? " after --scale " + formatNumber(o.scale) : std::string();
+    Eigen::Vector3d lo = verts.front(), hi = verts.front();
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+        const Eigen::Vector3d& v = verts[i];
+        const double m = v.cwiseAbs().maxCoeff();
+        if (!(m <= kMaxMeshCoordinate))
+            throw FileError(name, 0,
+                            "vertex " + std::to_string(i + 1) + " lies at (" + formatNumber(v.x()) +
+                                ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + ") m" +
+                                transform,
+                            formatNumber(m) + " m",
+                            "|coordinate| <= " + formatNumber(kMaxMeshCoordinate) + " m",
+                            "check the file's units (ULEN, --scale) or remove the stray vertex");
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    const double extent = (hi - lo).maxCoeff();
+    if (!(extent >= kMinMeshExtent))
+        throw FileError(name, 0,
+                        "the mesh is only " + formatNumber(extent) + " m across" + transform,
+                        formatNumber(extent) + " m", ">= " + formatNumber(kMinMeshExtent) + " m",
+                        "check the file's units (ULEN, --scale)");
+}
+
 PanelMesh finish(std::vector<Eigen::Vector3d> verts, std::vector<Panel> panels,
-                 const MeshLoadOptions& o, const std::string& name)
+                 const MeshLoadOptions& o, const fs::path& path)
 {
     DAVIT_REQUIRE(std::isfinite(o.scale) && o.scale > 0, "mesh scale factor must be positive",
-                  std::to_string(o.scale), "> 0", "give a positive scale (0.001 for mm)");
+                  formatNumber(o.scale), "> 0", "give a positive scale (0.001 for mm)");
+    DAVIT_REQUIRE(o.translation.allFinite() && o.rotation.allFinite(),
+                  "the mesh translation and rotation must be finite", {}, "finite numbers",
+                  "give finite numbers");
     for (auto& v : verts)
         v = o.rotation * (o.scale * v) + o.translation;
+    checkCoordinates(verts, o, path.string());
     PanelMesh mesh(std::move(verts), std::move(panels));
-    mesh.name = name;
+    mesh.name = path.filename().string();
     if (o.mergeVertices)
         mergeCoincidentVertices(mesh, relativeTolerance(mesh, o.mergeTolerance));
     return mesh;
@@ -356,7 +379,7 @@ PanelMesh readGdf(const fs::path& path, const MeshLoadOptions& options, MeshFile
     }
     if (info)
         *info = fi;
-    return finish(std::move(verts), std::move(panels), options, path.filename().string());
+    return finish(std::move(verts), std::move(panels), options, path);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -440,7 +463,7 @@ PanelMesh readNemoh(const fs::path& path, const MeshLoadOptions& options, MeshFi
         mirrorInPlace(verts, panels, 1);
     if (info)
         *info = fi;
-    return finish(std::move(verts), std::move(panels), options, path.filename().string());
+    return finish(std::move(verts), std::move(panels), options, path);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -483,7 +506,7 @@ PanelMesh readStlBinary(const fs::path& path, const std::string& data, const Mes
         const int b = static_cast<int>(3 * i);
         panels[i].vertices = {b, b + 1, b + 2, -1};
     }
-    return finish(std::move(verts), std::move(panels), o, path.filename().string());
+    return finish(std::move(verts), std::move(panels), o, path);
 }
 
 PanelMesh readStlAscii(const fs::path& path, const MeshLoadOptions& o, MeshFileInfo& fi)
@@ -572,7 +595,7 @@ PanelMesh readStlAscii(const fs::path& path, const MeshLoadOptions& o, MeshFileI
     if (panels.empty())
         f.fail(0, "the STL holds no triangles");
     fi.panelsInFile = static_cast<int>(panels.size());
-    return finish(std::move(verts), std::move(panels), o, path.filename().string());
+    return finish(std::move(verts), std::move(panels), o, path);
 }
 
 } // namespace
@@ -602,6 +625,7 @@ PanelMesh readStl(const fs::path& path, const MeshLoadOptions& options, MeshFile
 
 PanelMesh readMesh(const fs::path& path, const MeshLoadOptions& options, MeshFileInfo* info)
 {
+    checkInputFile(path, "mesh file", kMeshFileLimit); // a folder or device before its name
     const std::string ext = lower(path.extension().string());
     if (ext == ".gdf")
         return readGdf(path, options, info);

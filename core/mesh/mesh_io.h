@@ -20,7 +20,10 @@
 // Errors: every problem (missing file, truncated data, wrong counts, NaN/Inf, non-numeric or
 // binary garbage, out-of-range vertex numbers) throws davit::FileError naming the file and the
 // line (text formats) or the triangle (binary STL). Readers never allocate more than the file
-// size justifies, so a lying count cannot exhaust memory.
+// size justifies, so a lying count cannot exhaust memory. Files are read through
+// base/input_file.h: folders, FIFOs, devices and files over 256 MiB are refused before reading.
+// After the load-time transform every coordinate must lie within ±kMaxMeshCoordinate and the
+// mesh must be at least kMinMeshExtent across (else FileError: units or a stray vertex).
 // Writers write to a temporary file and rename it, so a failed write leaves no partial file.
 
 #include "mesh/panel_mesh.h"
@@ -29,6 +32,13 @@
 #include <string>
 
 namespace davit {
+
+/// Largest |coordinate| of a mesh after loading, m: 10 km in millimetres, so that files in mm
+/// can still be read and scaled, while what overflows the hydrostatics (|x|^4 near 1e308 at
+/// 1e77 m) or is a stray vertex is refused.
+inline constexpr double kMaxMeshCoordinate = 1e7;
+/// Smallest extent of a mesh after loading, m (below it the hydrostatics underflow).
+inline constexpr double kMinMeshExtent = 1e-3;
 
 struct MeshLoadOptions {
     double scale = 1.0;

@@ -1,6 +1,7 @@
 #pragma once
 // Internal to core/mesh: paving of a planar polygon (horizontal plane) with quads where
 // possible, used for lids (mesh/lid.h) and for the flat faces of generated hulls.
+#include "base/error.h"
 #include "mesh/panel_mesh.h"
 
 #include <algorithm>
@@ -78,6 +79,13 @@ struct Paver {
     /// are never ears themselves) do not end up in slivers.
     void earClip(std::vector<int> poly)
     {
+        // O(n³): bounded so that no contour makes the paver run for hours.
+        constexpr std::size_t kMaxEarClipVertices = 2000;
+        DAVIT_REQUIRE(poly.size() <= kMaxEarClipVertices,
+                      "a waterline contour is too long to pave by ear clipping",
+                      std::to_string(poly.size()) + " vertices",
+                      "at most " + std::to_string(kMaxEarClipVertices),
+                      "re-mesh the hull with fewer waterline panels");
         auto minAngleSine = [&](int a, int b, int c) {
             const double ab = (P(b) - P(a)).norm(), bc = (P(c) - P(b)).norm(),
                          ca = (P(a) - P(c)).norm();

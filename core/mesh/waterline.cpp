@@ -1,6 +1,7 @@
 #include "mesh/waterline.h"
 
 #include "base/error.h"
+#include "base/text.h"
 #include "mesh/mesh_ops.h"
 
 #include <Eigen/Geometry>
@@ -13,21 +14,35 @@
 
 namespace davit {
 
-PanelMesh positionHull(const PanelMesh& hull, const HullPosition& pos)
+std::pair<Eigen::Matrix3d, Eigen::Vector3d> hullTransform(const PanelMesh& hull,
+                                                          const HullPosition& pos)
 {
     DAVIT_REQUIRE(std::isfinite(pos.trimRad) && std::isfinite(pos.heelRad),
                   "trim and heel must be finite", "", "", "give angles in degrees at the edges");
-    PanelMesh m = hull;
     double dz = 0.0;
     if (!std::isnan(pos.draft)) {
-        DAVIT_REQUIRE(std::isfinite(pos.draft) && pos.draft > 0, "draft must be positive",
-                      std::to_string(pos.draft) + " m", "> 0 m");
+        DAVIT_REQUIRE(std::isfinite(pos.draft) && pos.draft > 0, "the draft must be positive",
+                      formatNumber(pos.draft) + " m", "> 0 m", "give the draft in metres");
         DAVIT_REQUIRE(hull.nVertices() > 0, "cannot position an empty mesh");
-        dz = -pos.draft - hull.bounds().first.z();
+        const auto [lo, hi] = hull.bounds();
+        const double height = hi.z() - lo.z();
+        DAVIT_REQUIRE(pos.draft <= height * (1.0 + 1e-9),
+                      "the draft is larger than the hull '" + hull.name + "' is high",
+                      formatNumber(pos.draft) + " m",
+                      "<= " + formatNumber(height) + " m (keel to top of the mesh)",
+                      "give the depth of the waterline above the keel, within the hull");
+        dz = -pos.draft - lo.z();
     }
     const Eigen::Matrix3d R = heelTrimRotation(pos.heelRad, pos.trimRad);
-    if (dz != 0.0 || pos.heelRad != 0.0 || pos.trimRad != 0.0)
-        m.transform(R, R * Eigen::Vector3d(0, 0, dz));
+    return {R, R * Eigen::Vector3d(0, 0, dz)};
+}
+
+PanelMesh positionHull(const PanelMesh& hull, const HullPosition& pos)
+{
+    PanelMesh m = hull;
+    const auto [R, t] = hullTransform(hull, pos);
+    if (!t.isZero() || !R.isIdentity(0.0))
+        m.transform(R, t);
     return m;
 }
 
@@ -36,6 +51,7 @@ namespace {
 struct Clipper {
     std::vector<Eigen::Vector3d> verts;
     std::vector<Panel> out;
+    std::vector<char> lidCandidate; ///< per panel of out: a file panel lying flat on z = 0
     std::unordered_map<std::uint64_t, int> cut; // edge -> intersection vertex
 
     int intersection(int a, int b)
@@ -118,6 +134,21 @@ struct Clipper {
 
     void clip(const Panel& p, double normalZ)
     {
+        const std::size_t before = out.size();
+        clipPanel(p, normalZ);
+        lidCandidate.resize(out.size(), 0);
+        if (out.size() == before + 1 && p.kind == PanelKind::WetHull) {
+            bool flat = true;
+            for (int k = 0; k < p.nVertices() && flat; ++k)
+                flat =
+                    verts[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])].z() ==
+                    0.0;
+            lidCandidate.back() = flat ? 1 : 0;
+        }
+    }
+
+    void clipPanel(const Panel& p, double normalZ)
+    {
         if (p.kind == PanelKind::Lid) {
             out.push_back(p);
             return;
@@ -147,8 +178,8 @@ struct Clipper {
             Panel a = p, b = p;
             a.vertices = {p.vertices[0], p.vertices[1], p.vertices[2], -1};
             b.vertices = {p.vertices[0], p.vertices[2], p.vertices[3], -1};
-            clip(a, normalZ);
-            clip(b, normalZ);
+            clipPanel(a, normalZ);
+            clipPanel(b, normalZ);
             return;
         }
         std::vector<int> wet, dry;
@@ -171,7 +202,12 @@ struct Clipper {
     }
 };
 
-PanelMesh clipGeneral(const PanelMesh& mesh, const ClipOptions& o)
+struct Clipped {
+    PanelMesh mesh;
+    std::vector<char> lidCandidate;
+};
+
+Clipped clipGeneral(const PanelMesh& mesh, const ClipOptions& o)
 {
     Clipper c;
     c.verts = mesh.vertices();
@@ -179,13 +215,79 @@ PanelMesh clipGeneral(const PanelMesh& mesh, const ClipOptions& o)
     for (auto& v : c.verts)
         if (std::abs(v.z()) <= tol)
             v.z() = 0.0;
+    // Panels lying flat within lidTolerance of z = 0 are put exactly on it, so that a lid in
+    // the file is neither cut into slivers nor left a hair below the surface.
+    const double lidTol = relativeTolerance(mesh, o.lidTolerance);
+    for (const Panel& p : mesh.panels()) {
+        bool flat = p.kind == PanelKind::WetHull; // as the readers tag it; generated decks are dry
+        for (int k = 0; k < p.nVertices() && flat; ++k)
+            flat =
+                std::abs(c.verts[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])]
+                             .z()) <= lidTol;
+        if (flat)
+            for (int k = 0; k < p.nVertices(); ++k)
+                c.verts[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])].z() =
+                    0.0;
+    }
     c.out.reserve(static_cast<std::size_t>(mesh.nPanels()) * 5 / 4 + 8);
     for (int i = 0; i < mesh.nPanels(); ++i)
         c.clip(mesh.panel(i), mesh.geometry(i).normal.z());
     PanelMesh m(std::move(c.verts), std::move(c.out));
     m.name = mesh.name;
-    mergeCoincidentVertices(m, 0.0); // drops unused vertices
-    return m;
+    mergeCoincidentVertices(m, 0.0); // drops unused vertices (panels keep their order)
+    return {std::move(m), std::move(c.lidCandidate)};
+}
+
+/// Even-odd test of (x, y) against the closed contours.
+bool insideContours(const std::vector<WaterlineContour>& contours, double x, double y)
+{
+    bool inside = false;
+    for (const WaterlineContour& c : contours) {
+        if (!c.closed)
+            continue;
+        const std::size_t n = c.points.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            const Eigen::Vector3d& a = c.points[k];
+            const Eigen::Vector3d& b = c.points[(k + 1) % n];
+            if ((a.y() > y) != (b.y() > y) &&
+                x < a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y()))
+                inside = !inside;
+        }
+    }
+    return inside;
+}
+
+/// The lid candidates (file panels lying flat on z = 0) whose centroid lies inside the
+/// waterline of the other wet panels become Lid panels with normal +z.
+void markLidPanels(PanelMesh& mesh, const std::vector<char>& candidate)
+{
+    std::vector<Panel> panels = mesh.panels();
+    std::vector<int> flat;
+    for (int i = 0; i < mesh.nPanels(); ++i)
+        if (candidate[static_cast<std::size_t>(i)] && mesh.geometry(i).area > 0.0) {
+            flat.push_back(i);
+            panels[static_cast<std::size_t>(i)].kind = PanelKind::DryHull;
+        }
+    if (flat.empty())
+        return;
+    // The waterline of the wet panels without the flat ones: what a lid would close.
+    const PanelMesh rest(mesh.vertices(), panels);
+    const std::vector<WaterlineContour> contours = waterlineContours(rest, 0.0);
+    for (int i : flat) {
+        Panel& p = panels[static_cast<std::size_t>(i)];
+        const PanelGeometry& g = mesh.geometry(i);
+        if (insideContours(contours, g.centroid.x(), g.centroid.y())) {
+            p.kind = PanelKind::Lid;
+            if (g.normal.z() < 0) // keep the first vertex first (the mirror layout's rule)
+                std::swap(p.vertices[1], p.vertices[static_cast<std::size_t>(p.nVertices() - 1)]);
+        } else {
+            p.kind = mesh.panel(i).kind;
+        }
+    }
+    std::vector<Eigen::Vector3d> verts = mesh.vertices();
+    const std::string name = mesh.name;
+    mesh.assign(std::move(verts), std::move(panels));
+    mesh.name = name;
 }
 
 } // namespace
@@ -193,10 +295,16 @@ PanelMesh clipGeneral(const PanelMesh& mesh, const ClipOptions& o)
 PanelMesh clipAtWaterline(const PanelMesh& mesh, const ClipOptions& options)
 {
     if (isMirroredY(mesh)) {
-        PanelMesh half = clipGeneral(portHalf(mesh), options);
-        return mirrorY(half, 0.0);
+        Clipped half = clipGeneral(portHalf(mesh), options);
+        PanelMesh out = mirrorY(half.mesh, 0.0);
+        std::vector<char> candidate = half.lidCandidate;
+        candidate.insert(candidate.end(), half.lidCandidate.begin(), half.lidCandidate.end());
+        markLidPanels(out, candidate);
+        return out;
     }
-    return clipGeneral(mesh, options);
+    Clipped c = clipGeneral(mesh, options);
+    markLidPanels(c.mesh, c.lidCandidate);
+    return std::move(c.mesh);
 }
 
 PanelMesh positionAndClip(const PanelMesh& hull, const HullPosition& position,

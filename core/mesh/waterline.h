@@ -16,12 +16,22 @@
 // three corners is a triangle, four a quad, five a quad plus a triangle; a quad whose corners
 // alternate above/below is first split into two triangles. Vertices within the snap
 // tolerance of z = 0 are moved onto it. Lid panels pass through unchanged.
+// Lids in the file: a panel whose corners all lie within the lid tolerance of z = 0 is put
+// exactly on z = 0; if its centroid lies inside the waterline of the other wet panels it is
+// a lid panel (a WAMIT .gdf with its interior free-surface panels, a hull closed at the
+// waterline): it becomes PanelKind::Lid with normal +z whatever its orientation in the file
+// (vertex order reversed, first vertex kept, so mirror layouts stay), and is never treated as
+// hull. Only panels tagged WetHull (as every reader tags them) are candidates: a generator's
+// deck, tagged DryHull, stays a deck. Flat panels outside the waterline keep the wet/dry rule
+// of their normal. How many lid panels a mesh has: count(PanelKind::Lid).
+// Positioning refuses a draft that is not positive or larger than the hull's height.
 // y-symmetry: a mirror-laid-out mesh (mesh/mesh_ops.h) clipped without heel stays
 // mirror-laid-out with exact mirror pairs (the port half is clipped and mirrored).
 
 #include "mesh/panel_mesh.h"
 
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace davit {
@@ -34,12 +44,21 @@ struct HullPosition {
     double heelRad = 0.0; ///< positive starboard down
 };
 
-/// The rigidly moved hull (all panels keep their kind).
+/// The rigidly moved hull (all panels keep their kind). Throws InputError for a draft that is
+/// not positive or larger than the hull's height (keel to the top of the mesh).
 PanelMesh positionHull(const PanelMesh& hull, const HullPosition& position);
+
+/// The transform x_w = R x + t that positionHull applies to `hull` (so that another mesh in
+/// the same axes, such as a separate lid file, can be moved with it).
+std::pair<Eigen::Matrix3d, Eigen::Vector3d> hullTransform(const PanelMesh& hull,
+                                                          const HullPosition& position);
 
 struct ClipOptions {
     /// Vertices with |z| <= snapTolerance * (largest extent) are put on z = 0.
     double snapTolerance = 1e-9;
+    /// Panels with every corner within lidTolerance * (largest extent) of z = 0 are put on it
+    /// (lid candidates).
+    double lidTolerance = 1e-6;
 };
 
 /// Splits at z = 0 and tags WetHull / DryHull (see above). Body indices are kept.

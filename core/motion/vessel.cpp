@@ -1,6 +1,9 @@
 #include "motion/vessel.h"
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/json_reader.h"
+#include "base/text.h"
 #include "base/units.h"
 
 #include <Eigen/Eigenvalues>
@@ -9,8 +12,7 @@
 
 #include <cmath>
 #include <fstream>
-#include <set>
-#include <sstream>
+#include <utility>
 
 namespace davit {
 
@@ -18,129 +20,9 @@ namespace {
 
 using nlohmann::json;
 
-std::string num(double v)
-{
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
+constexpr const char* kHelp = "see docs/cli.md, \"Vessel files\" (format in core/motion/vessel.h)";
 
-/// Reads values from a JSON object while tracking the key path for error messages and
-/// rejecting unknown keys.
-class Reader {
-public:
-    Reader(const json& j, std::string source, std::string path)
-        : m_j(j), m_source(std::move(source)), m_path(std::move(path))
-    {
-        if (!m_j.is_object())
-            fail(m_path.empty() ? "the document" : m_path, "must be a JSON object", typeName(m_j));
-    }
-
-    [[noreturn]] void fail(const std::string& key, const std::string& problem,
-                           const std::string& value = {}, const std::string& fix = {}) const
-    {
-        throw InputError(m_source + ": key '" + key + "' " + problem, value, {},
-                         fix.empty() ? "correct the vessel file (format in core/motion/vessel.h)"
-                                     : fix);
-    }
-
-    std::string key(const std::string& k) const { return m_path.empty() ? k : m_path + "." + k; }
-    bool has(const std::string& k)
-    {
-        m_seen.insert(k);
-        return m_j.contains(k) && !m_j.at(k).is_null();
-    }
-    const json& raw(const std::string& k)
-    {
-        m_seen.insert(k);
-        if (!m_j.contains(k))
-            fail(key(k), "is missing");
-        return m_j.at(k);
-    }
-    Reader child(const std::string& k) { return Reader(raw(k), m_source, key(k)); }
-
-    double number(const std::string& k)
-    {
-        const json& v = raw(k);
-        if (!v.is_number())
-            fail(key(k), "must be a number", typeName(v));
-        double d = v.get<double>();
-        if (!std::isfinite(d))
-            fail(key(k), "must be finite", num(d));
-        return d;
-    }
-    double number(const std::string& k, double fallback) { return has(k) ? number(k) : fallback; }
-    double positive(const std::string& k)
-    {
-        double d = number(k);
-        if (!(d > 0.0))
-            fail(key(k), "must be > 0", num(d));
-        return d;
-    }
-    std::string string(const std::string& k)
-    {
-        const json& v = raw(k);
-        if (!v.is_string())
-            fail(key(k), "must be a string", typeName(v));
-        return v.get<std::string>();
-    }
-    Eigen::VectorXd vector(const std::string& k, int n) { return vectorOf(raw(k), key(k), n); }
-    Eigen::MatrixXd matrix(const std::string& k, int rows, int cols)
-    {
-        const json& v = raw(k);
-        if (!v.is_array() || static_cast<int>(v.size()) != rows)
-            fail(key(k), "must be an array of " + std::to_string(rows) + " rows", typeName(v));
-        Eigen::MatrixXd m(rows, cols);
-        for (int r = 0; r < rows; ++r)
-            m.row(r) = vectorOf(v[static_cast<std::size_t>(r)],
-                                key(k) + "[" + std::to_string(r) + "]", cols)
-                           .transpose();
-        return m;
-    }
-    Eigen::VectorXd vectorOf(const json& v, const std::string& k, int n) const
-    {
-        if (!v.is_array() || static_cast<int>(v.size()) != n)
-            fail(k, "must be an array of " + std::to_string(n) + " numbers", typeName(v));
-        Eigen::VectorXd out(n);
-        for (int i = 0; i < n; ++i) {
-            const json& e = v[static_cast<std::size_t>(i)];
-            if (!e.is_number() || !std::isfinite(e.get<double>()))
-                fail(k + "[" + std::to_string(i) + "]", "must be a finite number", typeName(e));
-            out(i) = e.get<double>();
-        }
-        return out;
-    }
-    /// Each element of an array of objects.
-    std::vector<Reader> list(const std::string& k)
-    {
-        std::vector<Reader> out;
-        if (!has(k))
-            return out;
-        const json& v = raw(k);
-        if (!v.is_array())
-            fail(key(k), "must be an array", typeName(v));
-        for (std::size_t i = 0; i < v.size(); ++i)
-            out.emplace_back(v[i], m_source, key(k) + "[" + std::to_string(i) + "]");
-        return out;
-    }
-    /// Unknown keys are an error (a typo must not silently fall back to a default).
-    void finish() const
-    {
-        for (auto it = m_j.begin(); it != m_j.end(); ++it)
-            if (!m_seen.count(it.key()))
-                fail(key(it.key()), "is not a known key", {},
-                     "remove it or fix its spelling (format in core/motion/vessel.h)");
-    }
-    const json& json_() const { return m_j; }
-
-    static std::string typeName(const json& v) { return std::string(v.type_name()); }
-
-private:
-    const json& m_j;
-    std::string m_source;
-    std::string m_path;
-    std::set<std::string> m_seen;
-};
+using Reader = JsonReader;
 
 Eigen::Vector3d vec3(Reader& r, const std::string& k)
 {
@@ -202,6 +84,13 @@ std::filesystem::path Vessel::hullPath() const
     return baseDir / hullFile;
 }
 
+std::filesystem::path Vessel::lidPath() const
+{
+    if (lidFile.empty() || lidFile.is_absolute() || baseDir.empty())
+        return lidFile;
+    return baseDir / lidFile;
+}
+
 Eigen::Matrix3d Vessel::inertiaAboutCog() const
 {
     if (inertiaTensor)
@@ -235,77 +124,177 @@ Eigen::Vector3d Vessel::point(const std::string& pointName) const
 
 void Vessel::validate(const std::string& source) const
 {
-    auto fail = [&](const std::string& key, const std::string& problem, double v) {
-        throw InputError(source + ": key '" + key + "' " + problem, num(v), {},
+    const auto fail = [&](const std::string& key, const std::string& problem, double v,
+                          const std::string& limit) {
+        throw InputError(source + ": key '" + key + "' " + problem, formatNumber(v), limit,
                          "correct the vessel file (format in core/motion/vessel.h)");
     };
-    if (!(mass > 0.0))
-        fail("mass", "must be > 0 kg", mass);
+    const auto inRange = [&](const std::string& key, double v, double lo, double hi,
+                             const std::string& unit, bool lowOpen = true) {
+        if (!(std::isfinite(v) && (lowOpen ? v > lo : v >= lo) && v <= hi))
+            fail(key, "is out of range", v,
+                 formatNumber(lo) + (lowOpen ? " < x <= " : " <= x <= ") + formatNumber(hi) +
+                     (unit.empty() ? "" : " " + unit));
+    };
+    const auto position = [&](const std::string& key, const Eigen::Vector3d& p) {
+        for (int i = 0; i < 3; ++i)
+            inRange(key + "[" + std::to_string(i) + "]", p(i), -kMaxVesselLength, kMaxVesselLength,
+                    "m", false);
+    };
+    inRange("mass", mass, 0.0, 1e10, "kg");
+    position("centre_of_gravity", centreOfGravity);
+    for (int i = 0; i < 2; ++i)
+        inRange("reference_point[" + std::to_string(i) + "]", referencePoint(i), -1e5, 1e5, "m",
+                false);
     if (radiiOfGyration) {
         for (int i = 0; i < 3; ++i)
-            if (!((*radiiOfGyration)(i) > 0.0))
-                fail("radii_of_gyration[" + std::to_string(i) + "]", "must be > 0 m",
-                     (*radiiOfGyration)(i));
+            inRange("radii_of_gyration[" + std::to_string(i) + "]", (*radiiOfGyration)(i), 0.0, 1e3,
+                    "m");
     } else if (inertiaTensor) {
         const Eigen::Matrix3d& t = *inertiaTensor;
+        if (!(t.allFinite() && t.cwiseAbs().maxCoeff() <= 1e18))
+            fail("inertia_tensor", "has an entry out of range", t.cwiseAbs().maxCoeff(),
+                 "|I| <= 1e18 kg m²");
         if ((t - t.transpose()).cwiseAbs().maxCoeff() > 1e-9 * t.cwiseAbs().maxCoeff())
             fail("inertia_tensor", "must be symmetric; largest asymmetry",
-                 (t - t.transpose()).cwiseAbs().maxCoeff());
+                 (t - t.transpose()).cwiseAbs().maxCoeff(), "0");
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(t);
         if (!(es.eigenvalues().minCoeff() > 0.0))
             fail("inertia_tensor", "must be positive definite; smallest eigenvalue",
-                 es.eigenvalues().minCoeff());
+                 es.eigenvalues().minCoeff(), "> 0");
     } else {
         throw InputError(source + ": neither 'radii_of_gyration' nor 'inertia_tensor' is given", {},
                          {}, "give exactly one of them");
     }
-    if (std::abs(trim) > degToRad(10.0))
-        fail("trim_deg", "must be within ±10°", radToDeg(trim));
-    if (std::abs(heel) > degToRad(20.0))
-        fail("heel_deg", "must be within ±20°", radToDeg(heel));
-    if (!(draft > 0.0))
-        fail("draft", "must be > 0 m", draft);
+    inRange("trim_deg", radToDeg(trim), -10.0, 10.0, "deg", false);
+    inRange("heel_deg", radToDeg(heel), -20.0, 20.0, "deg", false);
+    inRange("draft", draft, 0.0, 1e3, "m");
     const HullParticulars& p = particulars;
-    if (!(p.cb > 0.0 && p.cb <= 1.0))
-        fail("particulars.cb", "must be in (0, 1]", p.cb);
-    if (!(p.cm > 0.0 && p.cm <= 1.0))
-        fail("particulars.cm", "must be in (0, 1]", p.cm);
-    if (!(p.bilgeRadius >= 0.0 && p.bilgeRadius <= 0.5 * p.beam))
-        fail("particulars.bilge_radius", "must be in [0, beam/2]", p.bilgeRadius);
-    if (rollDamping.model == RollDampingModel::PercentCritical &&
-        !(rollDamping.percentCritical >= 0.0 && rollDamping.percentCritical < 100.0))
-        fail("roll_damping.percent_critical", "must be in [0, 100)", rollDamping.percentCritical);
-    if (!(rollDamping.referenceRollAmplitude > 0.0 &&
-          rollDamping.referenceRollAmplitude < degToRad(45.0)))
-        fail("roll_damping.reference_roll_amplitude_deg", "must be in (0, 45)",
-             radToDeg(rollDamping.referenceRollAmplitude));
-    if (targetRollPeriod && !(*targetRollPeriod > 0.0))
-        fail("target_roll_period", "must be > 0 s", *targetRollPeriod);
+    inRange("particulars.lpp", p.lpp, 0.0, kMaxVesselLength, "m");
+    inRange("particulars.beam", p.beam, 0.0, kMaxVesselLength, "m");
+    inRange("particulars.draft", p.draft, 0.0, 1e3, "m");
+    inRange("particulars.cb", p.cb, 0.0, 1.0, "");
+    inRange("particulars.cm", p.cm, 0.0, 1.0, "");
+    inRange("particulars.bilge_radius", p.bilgeRadius, 0.0, 0.5 * p.beam, "m (beam/2)", false);
+    for (std::size_t i = 0; i < appendages.bilgeKeels.size(); ++i) {
+        const std::string k = "appendages.bilge_keels[" + std::to_string(i) + "]";
+        inRange(k + ".length", appendages.bilgeKeels[i].length, 0.0, kMaxVesselLength, "m");
+        inRange(k + ".breadth", appendages.bilgeKeels[i].breadth, 0.0, 100.0, "m");
+        position(k + ".position", appendages.bilgeKeels[i].position);
+    }
+    const auto foils = [&](const std::string& k, const Foil& f) {
+        inRange(k + ".area", f.area, 0.0, 1e4, "m²");
+        inRange(k + ".span", f.span, 0.0, 1e3, "m");
+        inRange(k + ".dihedral_deg", radToDeg(f.dihedral), -360.0, 360.0, "deg", false);
+        position(k + ".position", f.position);
+    };
+    if (appendages.skeg)
+        foils("appendages.skeg", *appendages.skeg);
+    for (std::size_t i = 0; i < appendages.rudders.size(); ++i)
+        foils("appendages.rudders[" + std::to_string(i) + "]", appendages.rudders[i]);
+    for (std::size_t i = 0; i < appendages.fins.size(); ++i)
+        foils("appendages.fins[" + std::to_string(i) + "]", appendages.fins[i]);
+    for (std::size_t i = 0; i < appendages.propellers.size(); ++i) {
+        const std::string k = "appendages.propellers[" + std::to_string(i) + "]";
+        inRange(k + ".diameter", appendages.propellers[i].diameter, 0.0, 100.0, "m");
+        position(k + ".position", appendages.propellers[i].position);
+    }
+    for (const auto& [n, pt] : points)
+        position("points." + printable(n, 60), pt);
+    const std::pair<const char*, const Matrix6d*> matrices[] = {
+        {"external_stiffness", &externalStiffness},
+        {"external_damping", &externalDamping},
+        {"alongside_stiffness", &alongsideStiffness},
+        {"alongside_damping", &alongsideDamping}};
+    for (const auto& [key, m] : matrices)
+        if (!(m->allFinite() && m->cwiseAbs().maxCoeff() <= 1e20))
+            fail(key, "has an entry out of range", m->cwiseAbs().maxCoeff(), "|entry| <= 1e20");
+    if (!(rollDamping.percentCritical >= 0.0 && rollDamping.percentCritical < 100.0))
+        fail("roll_damping.percent_critical", "is out of range", rollDamping.percentCritical,
+             "0 <= x < 100 %");
+    inRange("roll_damping.reference_roll_amplitude_deg",
+            radToDeg(rollDamping.referenceRollAmplitude), 0.0, 45.0, "deg");
+    if (targetRollPeriod)
+        inRange("target_roll_period", *targetRollPeriod, 0.0, 100.0, "s");
 }
+
+namespace {
+
+void readAppendages(Reader& r, Vessel& v)
+{
+    auto a = r.optionalObject("appendages");
+    if (!a)
+        return;
+    for (Reader& b : a->objects("bilge_keels")) {
+        BilgeKeel k;
+        k.length = b.positive("length");
+        k.breadth = b.positive("breadth");
+        k.position = vec3(b, "position");
+        b.finish();
+        v.appendages.bilgeKeels.push_back(k);
+    }
+    if (auto s = a->optionalObject("skeg"))
+        v.appendages.skeg = readFoil(*s, false);
+    for (Reader& f : a->objects("rudders"))
+        v.appendages.rudders.push_back(readFoil(f, false));
+    for (Reader& f : a->objects("fins"))
+        v.appendages.fins.push_back(readFoil(f, true));
+    for (Reader& p : a->objects("propellers")) {
+        Propeller pr;
+        pr.diameter = p.positive("diameter");
+        pr.position = vec3(p, "position");
+        p.finish();
+        v.appendages.propellers.push_back(pr);
+    }
+    a->finish();
+}
+
+void readRollDamping(Reader& r, Vessel& v)
+{
+    auto d = r.optionalObject("roll_damping");
+    if (!d)
+        return;
+    const std::string model = d->string("model", "none");
+    if (model == "none")
+        v.rollDamping.model = RollDampingModel::None;
+    else if (model == "percent_critical")
+        v.rollDamping.model = RollDampingModel::PercentCritical;
+    else if (model == "ikeda")
+        v.rollDamping.model = RollDampingModel::Ikeda;
+    else
+        d->fail("model", "is not a known roll damping model", "\"" + printable(model) + "\"", {},
+                "use \"none\", \"percent_critical\" or \"ikeda\"");
+    if (v.rollDamping.model == RollDampingModel::PercentCritical && !d->has("percent_critical"))
+        d->fail("percent_critical", "is missing (model percent_critical)");
+    v.rollDamping.percentCritical = d->number("percent_critical", 0.0);
+    v.rollDamping.referenceRollAmplitude = degToRad(d->number("reference_roll_amplitude_deg", 5.0));
+    d->finish();
+}
+
+std::filesystem::path fileKey(Reader& r, const std::string& key)
+{
+    const std::string p = r.string(key);
+    if (p.empty())
+        r.fail(key, "is empty", {}, {}, "give a mesh file path relative to the vessel file");
+    if (p.find('\0') != std::string::npos)
+        r.fail(key, "contains a NUL character", {}, {}, "give a plain file path");
+    return p;
+}
+
+} // namespace
 
 Vessel parseVessel(const std::string& jsonText, const std::string& source,
                    const std::filesystem::path& baseDir)
 {
-    json doc;
-    try {
-        doc = json::parse(jsonText);
-    } catch (const json::parse_error& e) {
-        // e.byte is the offset of the error; turn it into a line number.
-        long line = 1;
-        for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, jsonText.size()); ++i)
-            line += jsonText[i] == '\n';
-        throw FileError(source, line, std::string("not valid JSON: ") + e.what(),
-                        "fix the JSON syntax");
-    }
-    Reader r(doc, source, "");
+    const json doc = parseStrictJson(jsonText, source);
+    Reader r(doc, source, kHelp);
+    r.requireFormat("davit-vessel", 1, false);
     Vessel v;
     v.baseDir = baseDir;
-    if (r.has("format") && r.string("format") != "davit-vessel")
-        r.fail("format", "must be \"davit-vessel\"", r.string("format"));
-    if (r.has("version") && r.number("version") != 1.0)
-        r.fail("version", "is not supported", num(r.number("version")), "use version 1");
     v.name = r.string("name");
-    v.hullFile = r.string("hull");
+    v.hullFile = fileKey(r, "hull");
+    if (r.has("lid"))
+        v.lidFile = fileKey(r, "lid");
     v.draft = r.positive("draft");
     Eigen::VectorXd ref = r.vector("reference_point", 2);
     v.referencePoint = Eigen::Vector2d(ref(0), ref(1));
@@ -319,14 +308,13 @@ Vessel parseVessel(const std::string& jsonText, const std::string& source,
         r.fail("radii_of_gyration",
                hasRadii ? "and 'inertia_tensor' are both given"
                         : "(or 'inertia_tensor') is missing",
-               {}, "give exactly one of 'radii_of_gyration' and 'inertia_tensor'");
+               {}, {}, "give exactly one of 'radii_of_gyration' and 'inertia_tensor'");
     if (hasRadii)
         v.radiiOfGyration = vec3(r, "radii_of_gyration");
     else
         v.inertiaTensor = Eigen::Matrix3d(r.matrix("inertia_tensor", 3, 3));
-
     {
-        Reader p = r.child("particulars");
+        Reader p = r.object("particulars");
         v.particulars.lpp = p.positive("lpp");
         v.particulars.beam = p.positive("beam");
         v.particulars.draft = p.positive("draft");
@@ -335,69 +323,19 @@ Vessel parseVessel(const std::string& jsonText, const std::string& source,
         v.particulars.bilgeRadius = p.number("bilge_radius");
         p.finish();
     }
-    if (r.has("appendages")) {
-        Reader a = r.child("appendages");
-        for (Reader& b : a.list("bilge_keels")) {
-            BilgeKeel k;
-            k.length = b.positive("length");
-            k.breadth = b.positive("breadth");
-            k.position = vec3(b, "position");
-            b.finish();
-            v.appendages.bilgeKeels.push_back(k);
-        }
-        if (a.has("skeg")) {
-            Reader s = a.child("skeg");
-            v.appendages.skeg = readFoil(s, false);
-        }
-        for (Reader& f : a.list("rudders"))
-            v.appendages.rudders.push_back(readFoil(f, false));
-        for (Reader& f : a.list("fins"))
-            v.appendages.fins.push_back(readFoil(f, true));
-        for (Reader& p : a.list("propellers")) {
-            Propeller pr;
-            pr.diameter = p.positive("diameter");
-            pr.position = vec3(p, "position");
-            p.finish();
-            v.appendages.propellers.push_back(pr);
-        }
-        a.finish();
-    }
-    if (r.has("points")) {
-        const json& pts = r.raw("points");
-        if (!pts.is_object())
-            r.fail("points", "must be an object of name: [x, y, z]", Reader::typeName(pts));
-        Reader pr(pts, source, "points");
-        for (auto it = pts.begin(); it != pts.end(); ++it)
-            v.points[it.key()] = vec3(pr, it.key());
-    }
-    if (r.has("external_stiffness"))
-        v.externalStiffness = r.matrix("external_stiffness", 6, 6);
-    if (r.has("external_damping"))
-        v.externalDamping = r.matrix("external_damping", 6, 6);
-    if (r.has("alongside_stiffness"))
-        v.alongsideStiffness = r.matrix("alongside_stiffness", 6, 6);
-    if (r.has("alongside_damping"))
-        v.alongsideDamping = r.matrix("alongside_damping", 6, 6);
-    if (r.has("roll_damping")) {
-        Reader d = r.child("roll_damping");
-        const std::string model = d.has("model") ? d.string("model") : "none";
-        if (model == "none")
-            v.rollDamping.model = RollDampingModel::None;
-        else if (model == "percent_critical")
-            v.rollDamping.model = RollDampingModel::PercentCritical;
-        else if (model == "ikeda")
-            v.rollDamping.model = RollDampingModel::Ikeda;
-        else
-            d.fail("roll_damping.model", "is not a known model", model,
-                   "use \"none\", \"percent_critical\" or \"ikeda\"");
-        v.rollDamping.percentCritical = d.number("percent_critical", 0.0);
-        if (v.rollDamping.model == RollDampingModel::PercentCritical &&
-            !d.json_().contains("percent_critical"))
-            d.fail("roll_damping.percent_critical", "is missing (model percent_critical)");
-        v.rollDamping.referenceRollAmplitude =
-            degToRad(d.number("reference_roll_amplitude_deg", 5.0));
-        d.finish();
-    }
+    readAppendages(r, v);
+    if (auto pts = r.optionalObject("points"))
+        for (const std::string& name : pts->keys())
+            v.points[name] = vec3(*pts, name);
+    const std::pair<const char*, Matrix6d*> matrices[] = {
+        {"external_stiffness", &v.externalStiffness},
+        {"external_damping", &v.externalDamping},
+        {"alongside_stiffness", &v.alongsideStiffness},
+        {"alongside_damping", &v.alongsideDamping}};
+    for (const auto& [key, m] : matrices)
+        if (r.has(key))
+            *m = r.matrix(key, 6, 6);
+    readRollDamping(r, v);
     if (r.has("target_roll_period"))
         v.targetRollPeriod = r.positive("target_roll_period");
     r.finish();
@@ -407,13 +345,8 @@ Vessel parseVessel(const std::string& jsonText, const std::string& source,
 
 Vessel readVessel(const std::filesystem::path& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw FileError(path.string(), 0, "cannot open the vessel file",
-                        "check the path and permissions");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return parseVessel(ss.str(), path.string(), path.parent_path());
+    const std::string text = readInputFile(path, "vessel file", kJsonFileLimit);
+    return parseVessel(text, path.string(), path.parent_path());
 }
 
 std::string vesselToJson(const Vessel& v)
@@ -423,6 +356,8 @@ std::string vesselToJson(const Vessel& v)
     j["version"] = 1;
     j["name"] = v.name;
     j["hull"] = v.hullFile.generic_string();
+    if (!v.lidFile.empty())
+        j["lid"] = v.lidFile.generic_string();
     j["draft"] = v.draft;
     j["reference_point"] = json::array({v.referencePoint(0), v.referencePoint(1)});
     j["trim_deg"] = radToDeg(v.trim);

@@ -15,11 +15,15 @@
 // position in the file (centre of gravity, points, appendages) is in body axes BEFORE trim and
 // heel; the motion model rotates them with the hull (bodyToWater()).
 //
-// ## JSON format (SI units; angles only in keys ending in _deg; unknown keys are an error)
+// ## JSON format (SI units; angles only in keys ending in _deg)
+// Read strictly (base/json_reader.h): unknown keys, wrong types, null values, keys given twice
+// and numbers outside their range are errors naming the file and the key path.
 // {
-//   "format": "davit-vessel", "version": 1,
+//   "format": "davit-vessel", "version": 1,  // optional; if given, exactly these (integer 1)
 //   "name": "frigate",
 //   "hull": "../hulls/frigate.gdf",          // path relative to this JSON file
+//   "lid": "../hulls/frigate_lid.gdf",       // optional: the waterplane lid as a separate mesh
+//                                            // file in the hull file's axes (mesh/lid.h)
 //   "draft": 4.5,                            // m, keel to waterline (see Frames)
 //   "reference_point": [60.0, 0.0],          // m, hull-file x, y of the body origin
 //   "trim_deg": 0, "heel_deg": 0,            // optional, default 0
@@ -51,7 +55,10 @@
 //   "target_roll_period": 8.9                // s, optional: for tuneRollPeriod()
 // }
 // A structural mistake is an InputError/FileError that names the JSON key ("vessel.json:
-// key 'particulars.cb': ...").
+// key 'particulars.cb' ..."). Ranges (validate()): mass <= 1e10 kg; every position (centre of
+// gravity, points, appendages) within ±kMaxVesselLength; radii of gyration <= 1000 m;
+// |inertia| <= 1e18 kg m²; matrices |entry| <= 1e20; draft <= 1000 m (and, when the hull is
+// read, within the hull's height: mesh/waterline.h); target roll period <= 100 s.
 
 #include <Eigen/Core>
 
@@ -64,6 +71,8 @@
 namespace davit {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
+/// Every position of a vessel file (m) lies within ±kMaxVesselLength; lengths are below it.
+inline constexpr double kMaxVesselLength = 1e4;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 /// Hull particulars used by the roll damping formulas and the Froude number (m, -).
@@ -116,6 +125,7 @@ struct RollDampingSettings {
 struct Vessel {
     std::string name;
     std::filesystem::path hullFile; ///< as written in the file (relative to baseDir)
+    std::filesystem::path lidFile;  ///< optional separate lid mesh (relative to baseDir)
     std::filesystem::path baseDir;  ///< folder of the JSON file (empty: current folder)
     double draft = 0.0;             ///< m
     Eigen::Vector2d referencePoint = Eigen::Vector2d::Zero();  ///< hull-file x, y, m
@@ -140,6 +150,8 @@ struct Vessel {
 
     /// Hull file resolved against baseDir.
     std::filesystem::path hullPath() const;
+    /// Lid file resolved against baseDir (empty when there is none).
+    std::filesystem::path lidPath() const;
     /// Inertia tensor about G (kg m²), from the radii of gyration or the tensor.
     Eigen::Matrix3d inertiaAboutCog() const;
     /// Rotation from body axes to the floating (water) axes: R = Ry(trim) Rx(heel).

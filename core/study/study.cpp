@@ -1,14 +1,18 @@
 #include "study/study.h"
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/json_reader.h"
 #include "base/paths.h"
+#include "base/text.h"
 #include "base/units.h"
+#include "ops/lar_parameters.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace davit {
 
@@ -17,224 +21,257 @@ using nlohmann::json;
 
 namespace {
 
-[[noreturn]] void fail(const fs::path& file, const std::string& key, const std::string& why)
-{
-    throw FileError(file.string(), 0, "study key '" + key + "': " + why,
-                    "fix the study file (see docs/cli.md, study format)");
-}
+constexpr const char* kHelp = "see docs/cli.md, \"Study files\"";
+constexpr std::size_t kMaxGridValues = 100000;
 
-double number(const json& j, const char* key, double fallback, const fs::path& file,
-              const std::string& ctx)
+/// A list of numbers, or {"from": a, "to": b, "step": s} (inclusive of b within 1e-9 s); at
+/// most kMaxGridValues values either way.
+std::vector<double> grid(JsonReader& r, const std::string& key)
 {
-    if (!j.contains(key))
-        return fallback;
-    const json& v = j.at(key);
-    if (!v.is_number())
-        fail(file, ctx + key, "expected a number, got " + v.dump());
-    const double d = v.get<double>();
-    if (!std::isfinite(d))
-        fail(file, ctx + key, "not a finite number");
-    return d;
-}
-
-/// A list of numbers, or {"from": a, "to": b, "step": s} (inclusive of b within 1e-9 s).
-std::vector<double> grid(const json& j, const std::string& key, const fs::path& file)
-{
+    const json& v = r.raw(key);
+    if (v.is_array())
+        return r.numbers(key, kMaxGridValues);
+    if (!v.is_object())
+        r.fail(key, "must be a list of numbers or {\"from\": a, \"to\": b, \"step\": s}",
+               describeJson(v));
+    JsonReader g = r.object(key);
+    const double a = g.number("from"), b = g.number("to"), step = g.number("step");
+    g.finish();
+    if (!(step > 0))
+        g.fail("step", "must be positive", formatNumber(step), "> 0");
+    if (b < a)
+        g.fail("to", "must not be below 'from'", formatNumber(b), ">= " + formatNumber(a));
+    const double count = std::floor((b - a) / step + 1e-9) + 1;
+    if (!(count <= static_cast<double>(kMaxGridValues)))
+        r.fail(key, "is a range of too many values", formatNumber(count),
+               "at most " + std::to_string(kMaxGridValues), "use a larger step");
     std::vector<double> out;
-    if (j.is_array()) {
-        for (const auto& v : j) {
-            if (!v.is_number())
-                fail(file, key, "list entries must be numbers, got " + v.dump());
-            out.push_back(v.get<double>());
+    for (long i = 0; i < static_cast<long>(count); ++i)
+        out.push_back(a + static_cast<double>(i) * step);
+    return out;
+}
+
+fs::path vesselPath(JsonReader& r, const std::string& key, const fs::path& studyFile)
+{
+    const std::string p = r.string(key);
+    if (p.empty())
+        r.fail(key, "is empty", {}, {}, "give the vessel definition file, relative to the study");
+    if (p.find('\0') != std::string::npos)
+        r.fail(key, "contains a NUL character", {}, {}, "give a plain file path");
+    const fs::path path(p);
+    if (path.is_absolute())
+        return path;
+    std::error_code ec;
+    fs::path abs = fs::weakly_canonical(studyFile.parent_path() / path, ec);
+    return ec ? studyFile.parent_path() / path : abs;
+}
+
+/// "name" must be one of `allowed`.
+std::string choice(JsonReader& r, const std::string& key, const std::string& fallback,
+                   const std::vector<std::string>& allowed)
+{
+    const std::string v = r.string(key, fallback);
+    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+        const std::string near = closestName(v, allowed);
+        r.fail(key, "must be one of " + joinNames(allowed), "\"" + printable(v) + "\"", {},
+               near.empty() ? "choose one of them" : "did you mean \"" + near + "\"?");
+    }
+    return v;
+}
+
+void readPlacement(JsonReader& r, Study& s)
+{
+    auto p = r.optionalObject("placement");
+    if (!p)
+        return;
+    s.placement.side = choice(*p, "side", "starboard", {"starboard", "port"}) == "port"
+                           ? BoatSide::Port
+                           : BoatSide::Starboard;
+    s.placement.gap = p->number("gap_m", s.placement.gap);
+    s.placement.longitudinalOffset = p->number("longitudinal_offset_m", 0.0);
+    s.placement.yaw = degToRad(p->number("yaw_deg", 0.0));
+    p->finish();
+}
+
+void readSea(JsonReader& r, Study& s)
+{
+    auto e = r.optionalObject("sea");
+    if (!e)
+        return;
+    s.sea.name = e->string("name", s.sea.name);
+    s.sea.spectrum = choice(*e, "spectrum", s.sea.spectrum, {"jonswap", "bretschneider"});
+    s.sea.hs = e->number("hs_m", s.sea.hs);
+    s.sea.tp = e->number("tp_s", s.sea.tp);
+    s.sea.gamma = e->number("gamma", s.sea.gamma);
+    s.sea.spreadingS = e->number("spreading_s", 0.0);
+    e->finish();
+}
+
+void readLimits(JsonReader& r, Study& s)
+{
+    auto l = r.optionalObject("limits");
+    if (!l)
+        return;
+    std::vector<std::string> names;
+    for (const LarParameterInfo& p : larParameters())
+        names.emplace_back(p.name);
+    for (const std::string& k : l->keys()) {
+        if (std::find(names.begin(), names.end(), k) == names.end()) {
+            const std::string near = closestName(k, names);
+            l->fail(k,
+                    near.empty()
+                        ? "is not a launch-and-recovery parameter"
+                        : "is not a launch-and-recovery parameter (did you mean '" + near + "'?)",
+                    {}, {}, "the parameters are " + joinNames(names));
         }
-        return out;
+        s.limits[k] = l->number(k);
     }
-    if (j.is_object()) {
-        const double a = number(j, "from", NAN, file, key + ".");
-        const double b = number(j, "to", NAN, file, key + ".");
-        const double s = number(j, "step", NAN, file, key + ".");
-        if (std::isnan(a) || std::isnan(b) || std::isnan(s))
-            fail(file, key, "a range needs from, to and step");
-        if (s <= 0 || b < a)
-            fail(file, key, "a range needs step > 0 and to >= from");
-        const long n = std::lround(std::floor((b - a) / s + 1e-9)) + 1;
-        if (n > 100000)
-            fail(file, key, "more than 100000 values");
-        for (long i = 0; i < n; ++i)
-            out.push_back(a + static_cast<double>(i) * s);
-        return out;
-    }
-    fail(file, key, "expected a list of numbers or {from, to, step}");
 }
 
-std::string str(const json& j, const char* key, const std::string& fallback, const fs::path& file,
-                const std::string& ctx)
+void readHydro(JsonReader& r, Study& s)
 {
-    if (!j.contains(key))
-        return fallback;
-    if (!j.at(key).is_string())
-        fail(file, ctx + key, "expected a string");
-    return j.at(key).get<std::string>();
+    auto h = r.optionalObject("hydro");
+    if (!h)
+        return;
+    s.hydro.lids = h->boolean("lids", s.hydro.lids);
+    s.hydro.omegaEMax = h->number("omega_e_max_rad_s", s.hydro.omegaEMax);
+    s.hydro.omegaEStep = h->number("omega_e_step_rad_s", s.hydro.omegaEStep);
+    s.hydro.gapDamping = h->number("gap_damping", s.hydro.gapDamping);
+    h->finish();
 }
 
-fs::path resolve(const fs::path& p, const fs::path& studyFile)
+/// InputError "<key>: <what>" with the value, the limit and the fix, unless `ok`.
+void check(bool ok, const std::string& key, const std::string& what, const std::string& value,
+           const std::string& limit, const std::string& fix)
 {
-    if (p.empty() || p.is_absolute())
-        return p;
-    return fs::weakly_canonical(studyFile.parent_path() / p);
+    if (!ok)
+        throw InputError("key '" + key + "' " + what, value, limit, fix);
 }
 
 } // namespace
 
 void Study::validate() const
 {
-    DAVIT_REQUIRE(!ship.empty(), "the study has no ship (mother vessel)", {}, {},
-                  "set \"ship\" to a vessel definition file");
-    DAVIT_REQUIRE(!boat.empty(), "the study has no boat (small craft)", {}, {},
-                  "set \"boat\" to a vessel definition file");
-    DAVIT_REQUIRE(placement.gap > 0 && placement.gap < 1000, "the boat gap must be positive",
-                  std::to_string(placement.gap) + " m", "0 < gap < 1000 m",
-                  "give the ship-to-boat distance at the waterline");
-    DAVIT_REQUIRE(rho > 0 && rho < 5000, "water density out of range", std::to_string(rho),
-                  "0 < ρ < 5000 kg/m³", "use 1025 for sea water");
-    DAVIT_REQUIRE(g > 0 && g < 100, "gravity out of range", std::to_string(g), "0 < g < 100",
-                  "use 9.80665 m/s²");
-    DAVIT_REQUIRE(sea.hs > 0 && sea.hs < 30, "significant wave height out of range",
-                  std::to_string(sea.hs) + " m", "0 < Hs < 30 m", "give Hs in metres");
-    DAVIT_REQUIRE(sea.tp > 0.5 && sea.tp < 40, "peak period out of range",
-                  std::to_string(sea.tp) + " s", "0.5 < Tp < 40 s", "give Tp in seconds");
-    DAVIT_REQUIRE(sea.spectrum == "jonswap" || sea.spectrum == "bretschneider", "unknown spectrum",
-                  sea.spectrum, "jonswap or bretschneider", "choose one of the two");
-    DAVIT_REQUIRE(sea.gamma >= 1 && sea.gamma <= 10, "JONSWAP γ out of range",
-                  std::to_string(sea.gamma), "1 <= γ <= 10", "use 3.3 for a standard JONSWAP");
-    DAVIT_REQUIRE(sea.spreadingS >= 0 && sea.spreadingS <= 100, "spreading exponent out of range",
-                  std::to_string(sea.spreadingS), "0 (long-crested) .. 100",
-                  "use 0 or a cos^2s exponent such as 1 or 2");
-    DAVIT_REQUIRE(!speeds.empty(), "the study has no speeds", {}, {}, "give speeds_kn");
-    DAVIT_REQUIRE(!headings.empty(), "the study has no headings", {}, {}, "give headings_deg");
-    DAVIT_REQUIRE(omegas.size() >= 3, "the study needs at least 3 wave frequencies",
-                  std::to_string(omegas.size()), ">= 3", "give omega_rad_s");
-    for (double u : speeds)
-        DAVIT_REQUIRE(u >= 0 && u < knotsToMs(60), "ship speed out of range",
-                      std::to_string(msToKnots(u)) + " kn", "0..60 kn", "fix speeds_kn");
+    check(!ship.empty(), "ship", "is empty: the study has no ship (mother vessel)", {}, {},
+          "set \"ship\" to a vessel definition file");
+    check(!boat.empty(), "boat", "is empty: the study has no boat (small craft)", {}, {},
+          "set \"boat\" to a vessel definition file");
+    check(placement.gap > 0 && placement.gap < 1000, "placement.gap_m",
+          "(ship side to boat side at the waterline) is out of range",
+          formatNumber(placement.gap) + " m", "0 < gap < 1000 m",
+          "give the ship-to-boat distance at the waterline");
+    check(std::abs(placement.longitudinalOffset) <= 1000, "placement.longitudinal_offset_m",
+          "is out of range", formatNumber(placement.longitudinalOffset) + " m",
+          "|offset| <= 1000 m", "give the boat's x minus the crane tip's x in metres");
+    check(std::abs(placement.yaw) <= degToRad(360), "placement.yaw_deg", "is out of range",
+          formatNumber(radToDeg(placement.yaw)) + " deg", "-360 .. 360 deg",
+          "give the boat's heading relative to the ship in degrees");
+    check(rho >= kRhoMin && rho <= kRhoMax, "environment.rho_kg_m3",
+          "(water density) is out of range", formatNumber(rho) + " kg/m³",
+          formatNumber(kRhoMin) + " .. " + formatNumber(kRhoMax) + " kg/m³",
+          "use 1025 for sea water, 1000 for fresh water");
+    check(g >= kGravityMin && g <= kGravityMax, "environment.g_m_s2", "(gravity) is out of range",
+          formatNumber(g) + " m/s²",
+          formatNumber(kGravityMin) + " .. " + formatNumber(kGravityMax) + " m/s²",
+          "use 9.80665 m/s²");
+    check(sea.hs > 0 && sea.hs < 30, "sea.hs_m", "(significant wave height) is out of range",
+          formatNumber(sea.hs) + " m", "0 < Hs < 30 m", "give Hs in metres");
+    check(sea.tp > 0.5 && sea.tp < 40, "sea.tp_s", "(peak period) is out of range",
+          formatNumber(sea.tp) + " s", "0.5 < Tp < 40 s", "give Tp in seconds");
+    check(sea.spectrum == "jonswap" || sea.spectrum == "bretschneider", "sea.spectrum",
+          "is not a known spectrum", sea.spectrum, "jonswap or bretschneider",
+          "choose one of the two");
+    check(sea.gamma >= 1 && sea.gamma <= 10, "sea.gamma", "(JONSWAP γ) is out of range",
+          formatNumber(sea.gamma), "1 <= γ <= 10", "use 3.3 for a standard JONSWAP");
+    check(sea.spreadingS >= 0 && sea.spreadingS <= 100, "sea.spreading_s",
+          "(spreading exponent) is out of range", formatNumber(sea.spreadingS),
+          "0 (long-crested) .. 100", "use 0 or a cos^2s exponent such as 1 or 2");
+    check(!speeds.empty(), "speeds_kn", "is missing or empty: the study has no speeds", {}, {},
+          "give speeds_kn");
+    check(!headings.empty(), "headings_deg", "is missing or empty: the study has no headings", {},
+          {}, "give headings_deg");
+    check(omegas.size() >= 3, "omega_rad_s", "needs at least 3 wave frequencies",
+          std::to_string(omegas.size()), ">= 3", "give omega_rad_s");
+    const double cases = static_cast<double>(speeds.size()) * static_cast<double>(headings.size()) *
+                         static_cast<double>(omegas.size());
+    check(cases <= 1e6, "speeds_kn × headings_deg × omega_rad_s", "are too many motion cases",
+          formatNumber(cases), "at most 1e6", "give fewer speeds, headings or frequencies");
+    for (std::size_t i = 0; i < speeds.size(); ++i)
+        check(speeds[i] >= 0 && speeds[i] < knotsToMs(60), "speeds_kn[" + std::to_string(i) + "]",
+              "(ship speed) is out of range", formatNumber(msToKnots(speeds[i])) + " kn",
+              "0 .. 60 kn", "fix speeds_kn");
+    for (std::size_t i = 0; i < headings.size(); ++i)
+        check(std::abs(headings[i]) <= degToRad(720), "headings_deg[" + std::to_string(i) + "]",
+              "is out of range", formatNumber(radToDeg(headings[i])) + " deg", "-720 .. 720 deg",
+              "give relative sea directions in degrees (0 following, 180 head seas)");
     for (std::size_t i = 0; i < omegas.size(); ++i) {
-        DAVIT_REQUIRE(omegas[i] > 0 && omegas[i] < 20, "wave frequency out of range",
-                      std::to_string(omegas[i]) + " rad/s", "0 < ω < 20 rad/s", "fix omega_rad_s");
+        const std::string key = "omega_rad_s[" + std::to_string(i) + "]";
+        check(omegas[i] > 0 && omegas[i] < 20, key, "(wave frequency) is out of range",
+              formatNumber(omegas[i]) + " rad/s", "0 < ω < 20 rad/s", "fix omega_rad_s");
         if (i > 0)
-            DAVIT_REQUIRE(omegas[i] > omegas[i - 1], "wave frequencies must increase",
-                          std::to_string(omegas[i]), "> " + std::to_string(omegas[i - 1]),
-                          "sort omega_rad_s");
+            check(omegas[i] > omegas[i - 1], key, "must increase (be larger than the one before)",
+                  formatNumber(omegas[i]), "> " + formatNumber(omegas[i - 1]),
+                  "sort omega_rad_s and remove repeated values");
     }
-    DAVIT_REQUIRE(statistic == "significant" || statistic == "rms", "unknown statistic", statistic,
-                  "significant or rms", "choose one of the two");
-    DAVIT_REQUIRE(hydro.omegaEMax > 0.2 && hydro.omegaEMax <= 10,
-                  "highest encounter frequency out of range", std::to_string(hydro.omegaEMax),
-                  "0.2 .. 10 rad/s", "fix hydro.omega_e_max_rad_s");
-    DAVIT_REQUIRE(hydro.omegaEStep > 0.005 && hydro.omegaEStep <= 1,
-                  "encounter frequency step out of range", std::to_string(hydro.omegaEStep),
-                  "0.005 .. 1 rad/s", "fix hydro.omega_e_step_rad_s");
-    DAVIT_REQUIRE(std::isfinite(hydro.gapDamping) && hydro.gapDamping >= 0 && hydro.gapDamping <= 1,
-                  "gap damping out of range", std::to_string(hydro.gapDamping),
-                  "0 (off) .. 1, typically 0.01 .. 0.1", "fix hydro.gap_damping");
+    check(statistic == "significant" || statistic == "rms", "statistic", "is not known", statistic,
+          "significant or rms", "choose one of the two");
+    check(hydro.omegaEMax > 0.2 && hydro.omegaEMax <= 10, "hydro.omega_e_max_rad_s",
+          "(highest encounter frequency) is out of range", formatNumber(hydro.omegaEMax),
+          "0.2 .. 10 rad/s", "fix hydro.omega_e_max_rad_s");
+    check(hydro.omegaEStep > 0.005 && hydro.omegaEStep <= 1, "hydro.omega_e_step_rad_s",
+          "(encounter frequency step) is out of range", formatNumber(hydro.omegaEStep),
+          "0.005 .. 1 rad/s", "fix hydro.omega_e_step_rad_s");
+    check(std::isfinite(hydro.gapDamping) && hydro.gapDamping >= 0 && hydro.gapDamping <= 1,
+          "hydro.gap_damping", "is out of range", formatNumber(hydro.gapDamping),
+          "0 (off) .. 1, typically 0.01 .. 0.1", "fix hydro.gap_damping");
     for (const auto& [name, value] : limits)
-        DAVIT_REQUIRE(std::isfinite(value) && value > 0, "limit must be positive",
-                      name + " = " + std::to_string(value), "> 0",
-                      "remove the limit or give a positive value");
+        check(std::isfinite(value) && value > 0 && value < 1e6, "limits." + name,
+              "must be a positive limit", formatNumber(value), "0 < limit < 1e6",
+              "remove the limit or give a positive value in the parameter's unit");
 }
 
 Study studyFromJson(const std::string& text, const fs::path& file)
 {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw FileError(file.string(), 0, std::string("not valid JSON: ") + e.what(),
-                        "fix the JSON syntax of the study file");
-    }
-    if (!j.is_object())
-        fail(file, "(top level)", "expected a JSON object");
-    if (j.value("format", std::string()) != "davit-study")
-        fail(file, "format", "expected \"davit-study\" (is this a Davit study file?)");
-    if (j.value("version", 0) != 1)
-        fail(file, "version", "this Davit reads version 1 study files");
-
+    const std::string src = file.string();
+    const json doc = parseStrictJson(text, src);
+    JsonReader r(doc, src, kHelp);
+    r.requireFormat("davit-study", 1, true);
     Study s;
     s.file = file;
-    s.name = str(j, "name", file.stem().string(), file, "");
-    s.ship = resolve(str(j, "ship", "", file, ""), file);
-    s.boat = resolve(str(j, "boat", "", file, ""), file);
-    if (j.contains("placement")) {
-        const json& p = j.at("placement");
-        const std::string side = str(p, "side", "starboard", file, "placement.");
-        if (side != "starboard" && side != "port")
-            fail(file, "placement.side",
-                 "expected \"starboard\" or \"port\", got \"" + side + "\"");
-        s.placement.side = side == "port" ? BoatSide::Port : BoatSide::Starboard;
-        s.placement.gap = number(p, "gap_m", s.placement.gap, file, "placement.");
-        s.placement.longitudinalOffset =
-            number(p, "longitudinal_offset_m", 0.0, file, "placement.");
-        s.placement.yaw = degToRad(number(p, "yaw_deg", 0.0, file, "placement."));
+    s.name = r.string("name", file.stem().string());
+    s.ship = vesselPath(r, "ship", file);
+    s.boat = vesselPath(r, "boat", file);
+    readPlacement(r, s);
+    if (auto e = r.optionalObject("environment")) {
+        s.rho = e->number("rho_kg_m3", s.rho);
+        s.g = e->number("g_m_s2", s.g);
+        e->finish();
     }
-    if (j.contains("environment")) {
-        const json& e = j.at("environment");
-        s.rho = number(e, "rho_kg_m3", s.rho, file, "environment.");
-        s.g = number(e, "g_m_s2", s.g, file, "environment.");
-    }
-    if (j.contains("sea")) {
-        const json& e = j.at("sea");
-        s.sea.name = str(e, "name", s.sea.name, file, "sea.");
-        s.sea.spectrum = str(e, "spectrum", s.sea.spectrum, file, "sea.");
-        s.sea.hs = number(e, "hs_m", s.sea.hs, file, "sea.");
-        s.sea.tp = number(e, "tp_s", s.sea.tp, file, "sea.");
-        s.sea.gamma = number(e, "gamma", s.sea.gamma, file, "sea.");
-        s.sea.spreadingS = number(e, "spreading_s", 0.0, file, "sea.");
-    }
-    if (j.contains("speeds_kn"))
-        for (double kn : grid(j.at("speeds_kn"), "speeds_kn", file))
+    readSea(r, s);
+    if (r.has("speeds_kn"))
+        for (double kn : grid(r, "speeds_kn"))
             s.speeds.push_back(knotsToMs(kn));
-    if (j.contains("headings_deg"))
-        for (double deg : grid(j.at("headings_deg"), "headings_deg", file))
+    if (r.has("headings_deg"))
+        for (double deg : grid(r, "headings_deg"))
             s.headings.push_back(degToRad(deg));
-    if (j.contains("omega_rad_s"))
-        s.omegas = grid(j.at("omega_rad_s"), "omega_rad_s", file);
-    s.statistic = str(j, "statistic", s.statistic, file, "");
-    if (j.contains("limits")) {
-        if (!j.at("limits").is_object())
-            fail(file, "limits", "expected an object of parameter: value");
-        for (const auto& [k, v] : j.at("limits").items()) {
-            if (!v.is_number())
-                fail(file, "limits." + k, "expected a number");
-            s.limits[k] = v.get<double>();
-        }
-    }
-    if (j.contains("hydro")) {
-        const json& h = j.at("hydro");
-        if (h.contains("lids")) {
-            if (!h.at("lids").is_boolean())
-                fail(file, "hydro.lids", "expected true or false");
-            s.hydro.lids = h.at("lids").get<bool>();
-        }
-        s.hydro.omegaEMax = number(h, "omega_e_max_rad_s", s.hydro.omegaEMax, file, "hydro.");
-        s.hydro.omegaEStep = number(h, "omega_e_step_rad_s", s.hydro.omegaEStep, file, "hydro.");
-        s.hydro.gapDamping = number(h, "gap_damping", s.hydro.gapDamping, file, "hydro.");
-    }
+    if (r.has("omega_rad_s"))
+        s.omegas = grid(r, "omega_rad_s");
+    s.statistic = choice(r, "statistic", s.statistic, {"significant", "rms"});
+    readLimits(r, s);
+    readHydro(r, s);
+    r.finish();
     try {
         s.validate();
     } catch (const InputError& e) {
-        throw FileError(file.string(), 0, e.what(), "fix the study file");
+        throw FileError(src, 0, e.problem(), e.value(), e.limit(), e.fix());
     }
     return s;
 }
 
 Study readStudy(const fs::path& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw FileError(path.string(), 0, "cannot open the study file",
-                        "check the path and permissions");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return studyFromJson(ss.str(), fs::absolute(path));
+    const std::string text = readInputFile(path, "study file", kJsonFileLimit);
+    return studyFromJson(text, fs::absolute(path));
 }
 
 namespace {

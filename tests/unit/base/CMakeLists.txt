@@ -14,3 +14,7 @@ add_test(NAME core_include_directions
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(core_include_directions PROPERTIES LABELS unit)
+
+# The strict JSON reader and the safe file reader (issue 15).
+davit_add_test(NAME test_input SOURCES test_input.cpp
+               LIBS davit_base nlohmann_json::nlohmann_json LABELS unit)

@@ -12,3 +12,6 @@ if(TARGET davit-cli)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_files.cmake)
   set_tests_properties(cli_mesh_bad_files PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+
+# Lids in the input and the limits of hostile meshes (issue 15).
+davit_add_test(NAME test_lid_input SOURCES test_lid_input.cpp LIBS davit_mesh LABELS unit)

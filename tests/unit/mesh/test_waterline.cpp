@@ -2,6 +2,7 @@
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>
 #include "base/units.h"
 #endif
+#include "base/error.h"
 #include "mesh/generators.h"
 #include "mesh/hydrostatics.h"
 #include "mesh/lid.h"
@@ -63,10 +64,13 @@ private slots:
         trim.trimRad = degToRad(2);
         const PanelMesh t = positionHull(m, trim);
         QVERIFY(t.vertex(0).z() < 0 && t.vertex(1).z() < 0);
-        // A draft puts the lowest point at z = -T.
+        // A draft puts the lowest point at z = -T; a draft beyond the hull's height (1 m here)
+        // would submerge it and is refused (issue 15).
         HullPosition d;
+        d.draft = 0.75;
+        QCOMPARE(positionHull(m, d).bounds().first.z(), -0.75);
         d.draft = 3.0;
-        QCOMPARE(positionHull(m, d).bounds().first.z(), -3.0);
+        QVERIFY_THROWS_EXCEPTION(InputError, positionHull(m, d));
     }
 
     void heeledBoxExact()

@@ -5,3 +5,6 @@ davit_add_test(NAME test_motion_bem SOURCES test_motion_bem.cpp
 # The demo vessels' natural roll periods with the panel method (about a minute: slow).
 davit_add_test(NAME test_demo_vessels SOURCES test_demo_vessels.cpp
                LIBS davit_motion davit_hydro davit_mesh LABELS slow TIMEOUT 300)
+# Stability, the vessel lid key, lids from the input against Davit's lid (issue 15).
+davit_add_test(NAME test_vessel_inputs SOURCES test_vessel_inputs.cpp
+               LIBS davit_motion davit_hydro davit_mesh LABELS unit TIMEOUT 300)

@@ -67,12 +67,12 @@ void checkLongWaves(const char* name, const Floating& f, double zG, double r, do
     const HydroDatabase db =
         solve({HydroBody{name, f.bem, Eigen::Vector3d::Zero(), 0.0}}, {w2, w1}, {heading});
     // A failed frequency fails this test: its numbers would be meaningless.
-    for (const HydroFrequencyResult& r : db.frequencies)
-        if (!r.ok)
+    for (const HydroFrequencyResult& fr : db.frequencies)
+        if (!fr.ok)
             QFAIL(qPrintable(QString("%1: panel method failed at ω = %2: %3")
                                  .arg(name)
-                                 .arg(r.omega)
-                                 .arg(QString::fromStdString(r.failure))));
+                                 .arg(fr.omega)
+                                 .arg(QString::fromStdString(fr.failure))));
     MotionSystem sys;
     sys.hydro = &db;
     sys.bodies = {freeBody(f, zG, r, r, r)};

@@ -24,11 +24,16 @@ void writeText(const fs::path& p, const std::string& text)
 {
     std::ofstream(p) << text;
 }
-std::string minimal(const std::string& extra)
+/// A minimal valid study plus `extra`, without the grid key `drop` (JSON keys are unique).
+std::string minimal(const std::string& extra, const std::string& drop = {})
 {
-    return R"({"format":"davit-study","version":1,"ship":"s.json","boat":"b.json",
-               "speeds_kn":[0,5],"headings_deg":[0,90,180],"omega_rad_s":[0.5,1.0,1.5])" +
-           extra + "}";
+    std::string s = R"({"format":"davit-study","version":1,"ship":"s.json","boat":"b.json")";
+    for (const auto& [key, value] :
+         {std::pair{"speeds_kn", "[0,5]"}, std::pair{"headings_deg", "[0,90,180]"},
+          std::pair{"omega_rad_s", "[0.5,1.0,1.5]"}})
+        if (drop != key)
+            s += std::string(",\"") + key + "\":" + value;
+    return s + extra + "}";
 }
 } // namespace
 
@@ -91,15 +96,68 @@ private slots:
         QTest::newRow("hs string")
             << QString::fromStdString(minimal(R"(,"sea":{"hs_m":"big"})")) << "sea.hs_m";
         QTest::newRow("range") << QString::fromStdString(
-                                      minimal(R"(,"omega_rad_s":{"from":2,"to":1,"step":0.1})"))
+                                      minimal(R"(,"omega_rad_s":{"from":2,"to":1,"step":0.1})",
+                                              "omega_rad_s"))
                                << "omega_rad_s";
-        QTest::newRow("unsorted") << QString::fromStdString(minimal(R"(,"omega_rad_s":[1,0.5,2])"))
+        QTest::newRow("unsorted") << QString::fromStdString(
+                                         minimal(R"(,"omega_rad_s":[1,0.5,2])", "omega_rad_s"))
                                   << "increase";
         QTest::newRow("gap damping")
             << QString::fromStdString(minimal(R"(,"hydro":{"gap_damping":1.5})"))
             << "hydro.gap_damping";
         QTest::newRow("statistic")
             << QString::fromStdString(minimal(R"(,"statistic":"max")")) << "statistic";
+        // Issue 15, item 3: nothing is silently ignored or replaced by a default.
+        QTest::newRow("typo gap")
+            << QString::fromStdString(minimal(R"(,"placement":{"gap":20})"))
+            << "key 'placement.gap' is not a known key (did you mean 'gap_m'?)";
+        QTest::newRow("typo Hs") << QString::fromStdString(minimal(R"(,"sea":{"Hs_m":5})"))
+                                 << "key 'sea.Hs_m' is not a known key (did you mean 'hs_m'?)";
+        QTest::newRow("typo speed")
+            << QString::fromStdString(minimal(R"(,"speed_kn":[3])"))
+            << "key 'speed_kn' is not a known key (did you mean 'speeds_kn'?)";
+        QTest::newRow("placement number")
+            << QString::fromStdString(minimal(R"(,"placement":20)"))
+            << "key 'placement' must be an object { ... } (got number 20)";
+        QTest::newRow("sea string") << QString::fromStdString(minimal(R"(,"sea":"rough")"))
+                                    << "key 'sea' must be an object { ... } (got string";
+        QTest::newRow("environment list")
+            << QString::fromStdString(minimal(R"(,"environment":[1025])"))
+            << "key 'environment' must be an object { ... } (got a list of 1 values)";
+        QTest::newRow("hydro null") << QString::fromStdString(minimal(R"(,"hydro":null)"))
+                                    << "key 'hydro' must be an object { ... } (got null)";
+        QTest::newRow("version true") << R"({"format":"davit-study","version":true})"
+                                      << "key 'version'";
+        QTest::newRow("version 1.0") << R"({"format":"davit-study","version":1.0})"
+                                     << "whole number 1";
+        QTest::newRow("format number") << R"({"format":7,"version":1})"
+                                       << "key 'format'";
+        QTest::newRow("1e999") << QString::fromStdString(minimal(R"(,"sea":{"hs_m":1e999})"))
+                               << "outside the range of a double";
+        QTest::newRow("duplicate")
+            << QString::fromStdString(minimal(R"(,"sea":{"hs_m":1,"hs_m":5})"))
+            << "key 'sea.hs_m' is given twice";
+        QTest::newRow("duplicate grid")
+            << QString::fromStdString(minimal(R"(,"omega_rad_s":[1,2,3])"))
+            << "key 'omega_rad_s' is given twice";
+        QTest::newRow("limit name")
+            << QString::fromStdString(minimal(R"(,"limits":{"boat_rol":5})"))
+            << "key 'limits.boat_rol' is not a launch-and-recovery parameter (did you mean "
+               "'boat_roll'?)";
+        QTest::newRow("lids number") << QString::fromStdString(minimal(R"(,"hydro":{"lids":1})"))
+                                     << "key 'hydro.lids' must be true or false";
+        QTest::newRow("range of too many")
+            << QString::fromStdString(
+                   minimal(R"(,"headings_deg":{"from":0,"to":360,"step":1e-3})", "headings_deg"))
+            << "key 'headings_deg' is a range of too many values";
+        QTest::newRow("rho") << QString::fromStdString(minimal(R"(,"environment":{"rho_kg_m3":0})"))
+                             << "key 'environment.rho_kg_m3'";
+        QTest::newRow("spectrum typo")
+            << QString::fromStdString(minimal(R"(,"sea":{"spectrum":"jonswop"})"))
+            << "did you mean \"jonswap\"";
+        QTest::newRow("heading huge")
+            << QString::fromStdString(minimal(R"(,"headings_deg":[1e300])", "headings_deg"))
+            << "headings_deg[0]";
     }
     void badInputNamesTheKey()
     {
@@ -131,6 +189,44 @@ private slots:
     void missingFileIsAFileError()
     {
         QVERIFY_THROWS_EXCEPTION(FileError, readStudy("/nonexistent/x.davit"));
+    }
+    void foldersAndDevicesAreNoStudies()
+    {
+        for (const char* path : {"/tmp", "/dev/zero"}) {
+            try {
+                (void)readStudy(path);
+                QFAIL("no error");
+            } catch (const FileError& e) {
+                const std::string what = e.what();
+                QVERIFY2(what.find("not a study file") != std::string::npos, what.c_str());
+            }
+        }
+    }
+    void plainListsAreCappedLikeRanges()
+    {
+        // 100001 values in a plain list: refused like the {from, to, step} form (item 6).
+        std::string list = "[";
+        for (int i = 0; i < 100001; ++i)
+            list += (i ? "," : "") + std::to_string(i % 360);
+        list += "]";
+        const fs::path p = tempDir() / "huge.davit";
+        writeText(p, minimal(",\"headings_deg\":" + list, "headings_deg"));
+        try {
+            (void)readStudy(p);
+            QFAIL("no error");
+        } catch (const FileError& e) {
+            const std::string what = e.what();
+            QVERIFY2(what.find("key 'headings_deg' has too many values (got 100001, limit at most "
+                               "100000)") != std::string::npos,
+                     what.c_str());
+        }
+    }
+    void everyExistingStudyStillReads()
+    {
+        // The bundled demo and the test inputs (unknown keys are errors now: none may have any).
+        QVERIFY(!readStudy(fs::path(DAVIT_RESOURCES) / "demo" / "demo.davit").name.empty());
+        QCOMPARE(readStudy(fs::path(DAVIT_TEST_DATA) / "inputs" / "study_ok.davit").omegas.size(),
+                 std::size_t(3));
     }
 };
 
