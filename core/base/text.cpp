@@ -56,6 +56,14 @@ std::string closestName(std::string_view word, const std::vector<std::string>& c
     return best;
 }
 
+std::string toLower(std::string_view text)
+{
+    std::string s(text);
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
 std::string joinNames(const std::vector<std::string>& names, std::size_t max)
 {
     std::string s;

@@ -16,6 +16,9 @@ std::string printable(std::string_view text, std::size_t maxChars = 40);
 /// close: the distance must be at most max(2, length / 3) of the longer of the two.
 std::string closestName(std::string_view word, const std::vector<std::string>& candidates);
 
+/// ASCII lower case ("GDF" -> "gdf").
+std::string toLower(std::string_view text);
+
 /// "a, b, c" (at most `max` names, then ", ...").
 std::string joinNames(const std::vector<std::string>& names, std::size_t max = 20);
 

@@ -168,11 +168,11 @@ void Vessel::validate(const std::string& source) const
     }
     inRange("trim_deg", radToDeg(trim), -10.0, 10.0, "deg", false);
     inRange("heel_deg", radToDeg(heel), -20.0, 20.0, "deg", false);
-    inRange("draft", draft, 0.0, 1e3, "m");
+    inRange("draft", draft, 1e-3, 1e3, "m", false);
     const HullParticulars& p = particulars;
     inRange("particulars.lpp", p.lpp, 0.0, kMaxVesselLength, "m");
     inRange("particulars.beam", p.beam, 0.0, kMaxVesselLength, "m");
-    inRange("particulars.draft", p.draft, 0.0, 1e3, "m");
+    inRange("particulars.draft", p.draft, 1e-3, 1e3, "m", false);
     inRange("particulars.cb", p.cb, 0.0, 1.0, "");
     inRange("particulars.cm", p.cm, 0.0, 1.0, "");
     inRange("particulars.bilge_radius", p.bilgeRadius, 0.0, 0.5 * p.beam, "m (beam/2)", false);

@@ -57,7 +57,7 @@
 // A structural mistake is an InputError/FileError that names the JSON key ("vessel.json:
 // key 'particulars.cb' ..."). Ranges (validate()): mass <= 1e10 kg; every position (centre of
 // gravity, points, appendages) within ±kMaxVesselLength; radii of gyration <= 1000 m;
-// |inertia| <= 1e18 kg m²; matrices |entry| <= 1e20; draft <= 1000 m (and, when the hull is
+// |inertia| <= 1e18 kg m²; matrices |entry| <= 1e20; 1 mm <= draft <= 1000 m (and, when the hull is
 // read, within the hull's height: mesh/waterline.h); target roll period <= 100 s.
 
 #include <Eigen/Core>

@@ -69,7 +69,14 @@ PreparedVessel prepareVessel(const Vessel& v, double rho, double g)
         options.lid = &lid;
         options.lidName = v.lidPath().string();
     }
-    BemBody body = prepareBodyForBem(hull, pos, options);
+    BemBody body;
+    try {
+        body = prepareBodyForBem(hull, pos, options);
+    } catch (const FileError&) {
+        throw;
+    } catch (const InputError& e) { // name the vessel whose hull it is
+        throw InputError("vessel '" + v.name + "': " + e.problem(), e.value(), e.limit(), e.fix());
+    }
     p.bem = std::move(body.mesh);
     p.dry = std::move(body.dry);
     p.lidSource = body.lidSource;

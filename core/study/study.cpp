@@ -259,6 +259,11 @@ Study studyFromJson(const std::string& text, const fs::path& file)
     s.statistic = choice(r, "statistic", s.statistic, {"significant", "rms"});
     readLimits(r, s);
     readHydro(r, s);
+    // Owned by the application (ui/study_document.h: hulls imported into the study); core only
+    // checks its type, so that the CLI reads the file the GUI saved.
+    if (r.has("imported_hulls") && !r.raw("imported_hulls").is_array())
+        r.fail("imported_hulls", "must be a list [ ... ] of imported hulls",
+               describeJson(r.raw("imported_hulls")), {}, "remove it or save the study again");
     r.finish();
     try {
         s.validate();

@@ -26,8 +26,16 @@
 //     "omega_rad_s": { "from": 0.2, "to": 2.0, "step": 0.05 }, // wave frequencies, or a list
 //     "statistic": "significant",                   // or "rms"
 //     "limits": { "crane_tip_vertical_acceleration": 1.96, ... },  // in the parameter's unit
-//     "hydro": { "lids": true, "omega_e_max_rad_s": 4.0, "omega_e_step_rad_s": 0.1 }
+//     "hydro": { "lids": true, "omega_e_max_rad_s": 4.0, "omega_e_step_rad_s": 0.1 },
+//     "imported_hulls": [ ... ]   // optional, owned by the application (ui/study_document.h);
+//                                 // core checks only that it is a list
 //   }
+//
+// Reading is strict (base/json_reader.h, docs/cli.md "Input rules"): unknown keys (with the
+// nearest known one), values of the wrong type, null, keys given twice, numbers outside a
+// double, "version" other than the whole number 1 and limits of unknown parameters are
+// FileErrors naming the file and the key path; values out of range are named by validate().
+// Plain lists and {from, to, step} ranges hold at most 100000 values.
 
 #include <filesystem>
 #include <map>
@@ -80,13 +88,13 @@ struct Study {
     std::map<std::string, double> limits;  ///< parameter name -> limit (parameter's unit)
     HydroSettings hydro;
 
-    /// Throws InputError naming the field when a value is impossible (negative gap, Hs <= 0,
-    /// empty grids, ...).
+    /// Throws InputError naming the key ("key 'placement.gap_m' ...") when a value is impossible
+    /// (negative gap, Hs <= 0, empty grids, more than 1e6 speed x heading x frequency cases, ...).
     void validate() const;
 };
 
-/// Reads a study file; relative vessel paths are resolved against the study's folder.
-/// Throws FileError naming the file and the JSON key.
+/// Reads a study file (base/input_file.h: a regular file of at most 16 MiB); relative vessel
+/// paths are resolved against the study's folder. Throws FileError naming the file and the key.
 Study readStudy(const std::filesystem::path& path);
 /// Writes atomically (temporary file + rename); vessel paths are written relative to the
 /// study's folder when possible.

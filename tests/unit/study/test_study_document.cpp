@@ -155,6 +155,9 @@ private slots:
         QTest::newRow("spectrum typo")
             << QString::fromStdString(minimal(R"(,"sea":{"spectrum":"jonswop"})"))
             << "did you mean \"jonswap\"";
+        QTest::newRow("imported hulls not a list")
+            << QString::fromStdString(minimal(R"(,"imported_hulls":{"name":"box"})"))
+            << "key 'imported_hulls' must be a list";
         QTest::newRow("heading huge")
             << QString::fromStdString(minimal(R"(,"headings_deg":[1e300])", "headings_deg"))
             << "headings_deg[0]";
@@ -223,6 +226,11 @@ private slots:
     }
     void everyExistingStudyStillReads()
     {
+        // The application's own key (ui/study_document.h) is known to core: the CLI reads what
+        // the GUI saved.
+        const fs::path p = tempDir() / "gui.davit";
+        writeText(p, minimal(R"(,"imported_hulls":[{"name":"box","file":"b.gdf","scale":1}])"));
+        QCOMPARE(readStudy(p).omegas.size(), std::size_t(3));
         // The bundled demo and the test inputs (unknown keys are errors now: none may have any).
         QVERIFY(!readStudy(fs::path(DAVIT_RESOURCES) / "demo" / "demo.davit").name.empty());
         QCOMPARE(readStudy(fs::path(DAVIT_TEST_DATA) / "inputs" / "study_ok.davit").omegas.size(),
