@@ -15,3 +15,4 @@ endif()
 
 # Lids in the input and the limits of hostile meshes (issue 15).
 davit_add_test(NAME test_lid_input SOURCES test_lid_input.cpp LIBS davit_mesh LABELS unit)
+davit_add_test(NAME test_stability SOURCES test_stability.cpp LIBS davit_motion davit_mesh LABELS unit)
