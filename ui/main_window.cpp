@@ -937,6 +937,12 @@ void MainWindow::runStudy()
                 self->m_results = r;
                 self->appendMessage(static_cast<int>(LogLevel::Info),
                                     tr("Study run finished in %1 s").arg(ms / 1000.0, 0, 'f', 1));
+                // The run's warnings (summary.json's), e.g. a read-only cache, unless logged.
+                const QString shown = self->messagesText();
+                for (const std::string& w : r->warnings)
+                    if (!shown.contains(QString::fromStdString(w)))
+                        self->appendMessage(static_cast<int>(LogLevel::Warning),
+                                            QString::fromStdString(w));
                 const QString previous = self->m_parameter->currentData().toString();
                 self->m_parameter->blockSignals(true);
                 self->m_parameter->clear();

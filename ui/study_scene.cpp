@@ -95,7 +95,9 @@ SceneData buildScene(const Study& study, Feedback& feedback)
     SceneData scene;
     try {
         feedback.stage("loading vessels and hulls");
-        const StudySetup setup = prepareStudy(study);
+        // An unstable vessel is shown with its warning, so that it can be corrected; Run refuses
+        // it.
+        const StudySetup setup = prepareStudy(study, StabilityRule::Report);
         feedback.checkCancelled();
         feedback.progress(0.8);
         const Eigen::Matrix3d Rb =

@@ -4,6 +4,7 @@
 // DAVIT_CLI_COMMAND. Exit codes: 0 ok, 1 bad input (one line on stderr), 2 usage, 130 cancelled.
 
 #include "base/feedback.h"
+#include "base/units.h"
 
 #include <cstddef>
 #include <optional>
@@ -30,8 +31,8 @@ struct Range {
 // The ranges every command uses for the same quantity (docs/cli.md, "Numbers").
 inline const Range kRhoRange{500.0, 2000.0, "kg/m³", "give the water density, 1025 for sea water"};
 inline const Range kGravityRange{9.0, 10.5, "m/s²", "give the gravity, 9.80665 m/s²"};
-inline const Range kOmegaRange{0.0, 20.0, "rad/s",
-                               "give wave frequencies in rad/s, e.g. 0.2:2.0:19", true};
+inline const Range kOmegaRange{kOmegaMin, kOmegaMax, "rad/s",
+                               "give wave frequencies in rad/s, e.g. 0.2:2.0:19"};
 inline const Range kHeadingRange{-720.0, 720.0, "deg",
                                  "give headings in degrees (0 following, 180 head seas)"};
 inline const Range kSpeedKnRange{0.0, 60.0, "kn", "give ship speeds in knots"};

@@ -6,8 +6,6 @@
 #include "base/paths.h"
 #include "base/units.h"
 #include "base/version.h"
-#include "motion/vessel.h"
-#include "motion/vessel_hydro.h"
 #include "ops/lar_parameters.h"
 #include "study/pipeline.h"
 #include "study/results_io.h"
@@ -99,15 +97,6 @@ int runRun(Args& args)
         if (fs::exists(*out, ec) && !fs::is_directory(*out, ec))
             throw InputError("--out '" + *out + "' exists and is not a folder", {}, {},
                              "give a folder for the results");
-    }
-    // Static stability (docs/cli.md): an unstable vessel is refused before any work is done.
-    for (const auto& [key, file] : {std::pair{"ship", study.ship}, std::pair{"boat", study.boat}}) {
-        try {
-            const Vessel v = readVessel(file);
-            checkStaticStability(v, prepareVessel(v, study.rho, study.g));
-        } catch (const InputError& e) {
-            throw InputError(study.file.string() + ": key '" + key + "': " + e.what());
-        }
     }
     PipelineOptions options;
     if (!noCache)

@@ -15,6 +15,9 @@ inline constexpr double kGravityDefault = 9.80665; ///< m/s²
 /// from fresh to dense brine with a wide margin, and gravity on Earth with a wide margin.
 inline constexpr double kRhoMin = 500.0, kRhoMax = 2000.0;     ///< kg/m³
 inline constexpr double kGravityMin = 9.0, kGravityMax = 10.5; ///< m/s²
+/// Wave frequencies a person may give (CLI options, studies): below 1e-3 rad/s (a period of
+/// 1.7 h) there is no sea wave, and a denormal such as 1e-320 would make k = ω²/g vanish.
+inline constexpr double kOmegaMin = 1e-3, kOmegaMax = 20.0; ///< rad/s
 
 constexpr double degToRad(double deg)
 {

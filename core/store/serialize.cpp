@@ -488,7 +488,16 @@ MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what)
     m.speeds = r.doubles();
     m.headings = r.doubles();
     m.omegas = r.doubles();
-    m.nModes = static_cast<int>(r.u32());
+    const std::uint32_t nModes = r.u32();
+    // What encodeMotionCells guarantees (at least one mode), so that a decoded blob encodes
+    // again: a damaged count of 0, or one beyond int, is refused here.
+    if (nModes == 0 || nModes > static_cast<std::uint32_t>(std::numeric_limits<int>::max()))
+        throw InputError("the cache entry " + what +
+                             " is damaged: its motion results have no "
+                             "valid mode count",
+                         std::to_string(nModes) + " modes", "at least 1 (6 per body)",
+                         "run 'davit-cli db clear' to drop damaged entries");
+    m.nModes = static_cast<int>(nModes);
     const Eigen::MatrixXcd xi = r.complexMatrix();
     const Eigen::MatrixXcd eta = r.complexMatrix();
     r.expectEnd();

@@ -106,7 +106,8 @@ struct MotionCells {
     std::size_t nCells() const { return speeds.size() * headings.size() * omegas.size(); }
 };
 Bytes encodeMotionCells(const MotionCells& cells);
-/// Throws InputError when the blob is damaged or its sizes do not match its grid.
+/// Throws InputError when the blob is damaged, its sizes do not match its grid or it has no
+/// modes (what encodeMotionCells never writes).
 MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what);
 
 /// Stage-2 statistics (ops/lar_statistics.h): grids, sea state, coverage, RMS and Tz matrices.

@@ -45,14 +45,25 @@ std::string solverVersion()
     return std::string("davit-bem/") + kVersion + "/r" + std::to_string(kPanelMethodRevision);
 }
 
-StudyVessel loadVessel(const std::filesystem::path& file, double rho, double g)
+/// Reads and prepares the vessel of the study's `key` ("ship" or "boat"), and under
+/// StabilityRule::Require checks its static stability (docs/cli.md). Errors name the study file
+/// and the key before the vessel's own message (FileError stays a FileError).
+StudyVessel loadVessel(const Study& study, const char* key, StabilityRule stability)
 {
-    StudyVessel v;
-    v.vessel = readVessel(file);
-    v.prepared = prepareVessel(v.vessel, rho, g);
-    for (const auto& w : v.prepared.warnings)
-        logWarning(v.vessel.name + ": " + w);
-    return v;
+    const std::string file = study.file.empty() ? "the study" : study.file.string();
+    const std::string where = std::string("key '") + key + "': ";
+    try {
+        StudyVessel v;
+        v.vessel = readVessel(key == std::string("ship") ? study.ship : study.boat);
+        v.prepared = prepareVessel(v.vessel, study.rho, study.g);
+        if (stability == StabilityRule::Require)
+            checkStaticStability(v.vessel, v.prepared);
+        return v;
+    } catch (const FileError& e) {
+        throw FileError(file, 0, where + e.what());
+    } catch (const InputError& e) {
+        throw InputError(file + ": " + where + e.what());
+    }
 }
 
 /// Waterline segments (z = 0 edges of wet panels) of a mesh after a transform to the study
@@ -187,13 +198,16 @@ HydroOptions StudySetup::hydroOptions(bool withFieldPoint, bool pair) const
     return o;
 }
 
-StudySetup prepareStudy(const Study& study)
+StudySetup prepareStudy(const Study& study, StabilityRule stability)
 {
     study.validate();
     StudySetup s;
     s.study = study;
-    s.ship = loadVessel(study.ship, study.rho, study.g);
-    s.boat = loadVessel(study.boat, study.rho, study.g);
+    s.ship = loadVessel(study, "ship", stability);
+    s.boat = loadVessel(study, "boat", stability);
+    for (const StudyVessel* v : {&s.ship, &s.boat}) // each names its vessel
+        s.warnings.insert(s.warnings.end(), v->prepared.warnings.begin(),
+                          v->prepared.warnings.end());
     s.craneTip = s.ship.vessel.point("crane_tip");
     s.liftingPoint = s.boat.vessel.point("lifting_point");
 
@@ -693,6 +707,31 @@ const PolarGrid& StudyResults::grid(const std::string& parameter,
                      "use a parameter name of docs/cli.md and alone, interaction or difference");
 }
 
+namespace {
+
+/// The cache of a run (none without a path). A read-only cache or a damaged file set aside
+/// goes into the run's warnings (summary.json, the GUI's messages), not only the log.
+std::optional<store::Cache> openCache(StudyResults& r)
+{
+    if (r.cachePath.empty())
+        return std::nullopt;
+    store::CacheOptions o;
+    o.readOnly = r.cacheReadOnly;
+    std::optional<store::Cache> cache(store::Cache::open(r.cachePath, o));
+    if (cache->setAsidePath())
+        r.warnings.push_back("the cache " + r.cachePath.string() + " was damaged (" +
+                             cache->setAsideReason() + "): moved it to " +
+                             cache->setAsidePath()->string() + " and started a new one");
+    if (cache->isReadOnly())
+        r.warnings.push_back("the cache " + r.cachePath.string() + " is read-only (" +
+                             cache->readOnlyReason() +
+                             "): results found in it are used, results computed now are not "
+                             "stored");
+    return cache;
+}
+
+} // namespace
+
 StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback)
 {
     StudyResults r;
@@ -700,9 +739,8 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
     r.setup = prepareStudy(study);
     r.warnings = r.setup.warnings;
     r.cachePath = options.cachePath;
-    std::optional<store::Cache> cache;
-    if (!options.cachePath.empty())
-        cache.emplace(store::Cache::open(options.cachePath));
+    r.cacheReadOnly = options.cacheReadOnly;
+    std::optional<store::Cache> cache = openCache(r);
     store::Cache* c = cache ? &*cache : nullptr;
 
     const auto t0 = Clock::now();
@@ -754,9 +792,7 @@ void recomputeStatistics(StudyResults& r, const Study& study, Feedback& feedback
                          {}, {}, "run the whole study (runStudy)");
     r.setup.study = study;
     r.warnings = r.setup.warnings;
-    std::optional<store::Cache> cache;
-    if (!r.cachePath.empty())
-        cache.emplace(store::Cache::open(r.cachePath));
+    std::optional<store::Cache> cache = openCache(r);
     motionsAndStatistics(r, cache ? &*cache : nullptr, feedback);
 }
 
@@ -778,7 +814,7 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     s.headings.clear();
     for (double h = 0; h < 360.0 - 1e-9; h += ranges.headingStepDeg)
         s.headings.push_back(degToRad(h));
-    StudySetup setup = prepareStudy(s);
+    StudySetup setup = prepareStudy(s, StabilityRule::Report); // panel method only
     setup.hydroOmegas.clear();
     const int n = static_cast<int>(std::floor(
                       (ranges.omegaEMax - ranges.omegaEMin) / ranges.omegaEStep + 1e-9)) +

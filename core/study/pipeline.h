@@ -75,14 +75,26 @@ struct StudySetup {
     HydroOptions hydroOptions(bool withFieldPoint, bool pair = false) const;
 };
 
+/// What prepareStudy does with a statically unstable vessel (docs/cli.md, "Static stability").
+enum class StabilityRule {
+    Require, ///< refuse it (InputError naming the study file, the key and GM, KG, KM): a run
+    Report,  ///< keep it with its warning: showing the scene, a panel-method-only database
+};
+
 /// Loads the vessels and hulls, clips and lids them, places the boat beside the ship
 /// (Placement: side, gap at the waterline, longitudinal offset from the crane tip, yaw).
-/// Throws InputError / FileError naming the problem (missing file, overlap, impossible gap).
-StudySetup prepareStudy(const Study& study);
+/// The vessels' warnings (equilibrium, stability, mesh) and the placement's are in
+/// StudySetup::warnings, each logged once. Throws InputError / FileError naming the problem
+/// (missing file, overlap, impossible gap; an unstable vessel under StabilityRule::Require).
+StudySetup prepareStudy(const Study& study, StabilityRule stability = StabilityRule::Require);
 
 struct PipelineOptions {
     std::filesystem::path cachePath; ///< empty: no cache
-    int solverThreads = 0;           ///< 0: all cores
+    /// Use the cache read-only (store::CacheOptions::readOnly): hits are served, nothing is
+    /// stored. A cache that cannot be written is used read-only anyway; either way the run's
+    /// warnings say so.
+    bool cacheReadOnly = false;
+    int solverThreads = 0; ///< 0: all cores
 };
 
 struct HydroProvenance {
@@ -117,12 +129,15 @@ struct StudyResults {
     std::vector<ResultProvenance> resultProvenance;
     int motionSolves = 0;            ///< configurations whose motions were solved now (0..3)
     std::filesystem::path cachePath; ///< cache used by runStudy (recomputeStatistics too)
+    bool cacheReadOnly = false;      ///< PipelineOptions::cacheReadOnly of that run
 
     /// The grid of a parameter and configuration; throws InputError when absent.
     const PolarGrid& grid(const std::string& parameter, const std::string& configuration) const;
 };
 
-/// Runs the whole pipeline.
+/// Runs the whole pipeline. Refuses a statically unstable vessel (prepareStudy with
+/// StabilityRule::Require) before any work. The warnings say when the cache is used read-only
+/// (results computed but not stored) or a damaged cache file was set aside.
 StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback);
 
 /// The study's sea (spectrum, Hs, Tp, γ and cos^{2s} spreading on its heading grid), statistic

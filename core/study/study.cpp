@@ -206,8 +206,10 @@ void Study::validate() const
               "give relative sea directions in degrees (0 following, 180 head seas)");
     for (std::size_t i = 0; i < omegas.size(); ++i) {
         const std::string key = "omega_rad_s[" + std::to_string(i) + "]";
-        check(omegas[i] > 0 && omegas[i] < 20, key, "(wave frequency) is out of range",
-              formatNumber(omegas[i]) + " rad/s", "0 < ω < 20 rad/s", "fix omega_rad_s");
+        check(omegas[i] >= kOmegaMin && omegas[i] < kOmegaMax, key,
+              "(wave frequency) is out of range", formatNumber(omegas[i]) + " rad/s",
+              formatNumber(kOmegaMin) + " <= ω < " + formatNumber(kOmegaMax) + " rad/s",
+              "fix omega_rad_s");
         if (i > 0)
             check(omegas[i] > omegas[i - 1], key, "must increase (be larger than the one before)",
                   formatNumber(omegas[i]), "> " + formatNumber(omegas[i - 1]),

@@ -1,6 +1,7 @@
-// davit-cli on hostile input (issue 15, items 3-8 and 10): every case of
+// davit-cli on hostile input (issue 15, items 1, 3-8 and 10): every case of
 // tests/data/inputs/cli_cases.txt either exits 1 with exactly one line on stderr naming the
-// file or key and the value, or exits 0 with finite numbers only; none may hang. Plus the
+// file or key and the value, or exits 0 with finite numbers only (stdout, and the polar CSV
+// files of a run); none may hang. Plus the
 // cases whose input is too large to keep in the repository (made here).
 #include <QProcess>
 #include <QRegularExpression>
@@ -134,6 +135,13 @@ private slots:
         const Run r = runCli(a);
         const QString problem = check(exit, texts, a, r);
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
+        if (exit == 0 && fs::exists(out.toStdString() + "/polar")) // a run's numbers are finite
+            for (const auto& e : fs::directory_iterator(out.toStdString() + "/polar")) {
+                QFile csv(QString::fromStdString(e.path().string()));
+                QVERIFY(csv.open(QIODevice::ReadOnly | QIODevice::Text));
+                QVERIFY2(!hasNonFinite(QString::fromUtf8(csv.readAll())),
+                         qPrintable(csv.fileName()));
+            }
         if (exit == 1) // a refused input leaves no result behind
             QVERIFY2(!fs::exists(out.toStdString() + "/summary.json") &&
                          !fs::exists(out.toStdString() + "/added_mass.csv") &&

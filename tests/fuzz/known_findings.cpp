@@ -13,39 +13,12 @@ namespace davit::fuzz {
 
 namespace {
 
-constexpr std::array kKnown{
-    // core/study/study.cpp studyFromJson and core/motion/vessel.cpp parseVessel catch only
-    // nlohmann::json::parse_error; a number too large for a double makes the parser throw
-    // json::out_of_range (406). Fix: catch nlohmann::json::exception (or out_of_range too).
-    KnownFinding{"studyFromJson parseVessel", "[json.exception.out_of_range.406]",
-                 "json_number_overflow.json"},
-    // core/study/study.cpp studyFromJson: j.value("format", std::string()) and
-    // j.value("version", 0) throw json::type_error (302) when the key has another type.
-    KnownFinding{"studyFromJson", "[json.exception.type_error.302]",
-                 "study_format_not_a_string.davit"},
-    // core/study/study.cpp: Study::validate() bounds neither the headings nor placement.yaw_deg.
-    // (a) degToRad(1e308) = 1e308 * pi / 180 overflows to inf in studyFromJson and the study is
-    // accepted with an infinite heading; (b) a huge finite heading (1e300 deg) is accepted, and
-    // studyToJson writes it through rounded(), where y * 1e9 overflows: the value written is
-    // null and the study it writes cannot be read again. Fix: bound the angles in validate().
-    KnownFinding{"studyFromJson", "is not finite in a successfully read result",
-                 "study_heading_overflow.davit"},
-    KnownFinding{"studyFromJson", "is refused after studyToJson", "study_heading_huge.davit"},
-    // core/store/serialize.cpp decodeMotionCells accepts nModes = 0 (with an empty grid),
-    // which encodeMotionCells refuses ("motion results do not match their grid"): the decoder
-    // checks less than the encoder guarantees. Fix: require nModes > 0 in the decoder too.
-    KnownFinding{"decodeMotionCells", "a decoded blob does not encode again",
-                 "motion_cells_zero_modes.bin"},
-    // core/mesh/mesh_io.cpp readGdf, readNemoh, readStl (ASCII): finite but huge coordinates
-    // (1e300 m) are accepted and the panel geometry overflows (area = inf, normal = NaN). Fix:
-    // refuse coordinates beyond a stated limit, or check the geometry in finish().
-    KnownFinding{"readGdf", "area is not finite", "mesh_huge_coordinates.gdf"},
-    KnownFinding{"readGdf", "normal has a non-finite entry", "mesh_huge_coordinates.gdf"},
-    KnownFinding{"readNemoh", "area is not finite", "mesh_huge_coordinates.dat"},
-    KnownFinding{"readNemoh", "normal has a non-finite entry", "mesh_huge_coordinates.dat"},
-    KnownFinding{"readStl", "area is not finite", "mesh_huge_coordinates.stl"},
-    KnownFinding{"readStl", "normal has a non-finite entry", "mesh_huge_coordinates.stl"},
-};
+// None open. Fixed so far (reproducers now regression seeds in tests/fuzz/corpus/<target>/;
+// docs/validation.md "Findings"): F1 json 1e999 (out_of_range) and F2 format/version type_error
+// (base/json_reader.h), F3 unbounded headings and yaw (Study::validate), F4 mesh coordinates of
+// 1e300 m (mesh/mesh_io.cpp coordinate limit), F5 decodeMotionCells with nModes = 0. Add an
+// entry as {readers, signature, reproducer}.
+constexpr std::array<KnownFinding, 0> kKnown{};
 std::array<long, kKnown.size()> g_hits{};
 std::array<bool, kKnown.size()> g_ran{};
 

@@ -128,6 +128,10 @@ vessel("box_unstable", zg="1000.0")
 vessel("box_vessel_lid", lid='\n  "lid": "box_lid.gdf",')
 vessel("vessel_mass_1e999", replace=[('"mass": 8200.0', '"mass": 1e999')])
 vessel("vessel_version_string", replace=[('"version": 1', '"version": "1"')])
+# Item 1 of issue 15: an external stiffness of 1e308 (matrix entries are limited to 1e20).
+vessel("vessel_external_1e308",
+       extra=',\n  "external_stiffness": [[1e308, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], '
+       '[0, 0, 0, 0, 0, 0],\n    [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]')
 
 STUDY = """{
   "format": "davit-study", "version": 1,
@@ -176,3 +180,8 @@ study("study_hs_1e999", replace=[('"hs_m": 1.25', '"hs_m": 1e999')])
 study("study_duplicate_key", replace=[('"hs_m": 1.25', '"hs_m": 1.25, "hs_m": 5')])
 study("study_limit_typo", replace=[('"limits": {}', '"limits": {"boat_rol": 5}')])
 study("study_rho_negative", replace=[('"rho_kg_m3": 1025.0', '"rho_kg_m3": -1')])
+# Item 1: denormal frequencies and speeds, and a ship with an absurd external stiffness.
+study("study_omega_denormal",
+      replace=[('{ "from": 0.5, "to": 1.5, "step": 0.5 }', '[1e-320, 0.5, 1.0]')])
+study("study_speed_denormal", replace=[('"speeds_kn": [0]', '"speeds_kn": [1e-320]')])
+study("study_ship_external_1e308", ship="vessel_external_1e308.json")

@@ -60,6 +60,7 @@ private slots:
     void importHullWithTransform();
     void backgroundTaskCancels();
     void runStudyCancels();
+    void unstableVesselIsShownButNotRun();
     void lineChartExports();
     void aboutListsVersions();
 };
@@ -212,6 +213,26 @@ void TestMainWindow::runStudyCancels()
     QVERIFY2(m.contains(QStringLiteral("Study run cancelled")) ||
                  m.contains(QStringLiteral("Study run finished")),
              qPrintable(m.right(400)));
+}
+
+void TestMainWindow::unstableVesselIsShownButNotRun()
+{
+    // Issue 15, item 8 (docs/cli.md, "Static stability"): a study whose ship has its centre of
+    // gravity 1000 m up (tests/data/inputs/study_unstable_ship.davit) loads, and the scene
+    // warns; Run refuses it with the pipeline's one-line error naming the key, and no result.
+    MainWindow w;
+    w.openStudy(QStringLiteral(DAVIT_TEST_DATA "/inputs/study_unstable_ship.davit"));
+    QVERIFY(w.waitIdle(60000));
+    const QString loaded = w.messagesText();
+    QVERIFY2(loaded.contains(QStringLiteral("vessel 'box_unstable' is statically unstable")),
+             qPrintable(loaded.right(600)));
+    w.runStudy();
+    QVERIFY(w.waitIdle(60000));
+    const QString m = w.messagesText().mid(loaded.size());
+    QVERIFY2(m.contains(QStringLiteral("key 'ship': vessel 'box_unstable' is statically "
+                                       "unstable in roll and pitch")),
+             qPrintable(m));
+    QVERIFY2(!m.contains(QStringLiteral("Study run finished")), qPrintable(m));
 }
 
 void TestMainWindow::lineChartExports()

@@ -358,6 +358,37 @@ private slots:
         QVERIFY(refused > 0);
     }
 
+    void motionCellsWithoutModesAreRefused()
+    {
+        // Fuzz finding F5 (docs/validation.md): a motion blob with nModes = 0 and an empty
+        // grid (tests/data/cache/motion_cells_zero_modes.bin, 50 bytes) decoded although
+        // encodeMotionCells never writes one. The decoder now refuses what the encoder cannot
+        // have written, naming the count and the limit.
+        std::ifstream in(fs::path(DAVIT_TEST_DATA) / "cache" / "motion_cells_zero_modes.bin",
+                         std::ios::binary);
+        const Bytes blob{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        QCOMPARE(blob.size(), std::size_t(50));
+        try {
+            decodeMotionCells(blob, "zero modes");
+            QFAIL("a motion blob without modes was decoded");
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            QVERIFY2(what.find("zero modes is damaged") != std::string::npos, what.c_str());
+            QVERIFY2(what.find("0 modes") != std::string::npos, what.c_str());
+            QVERIFY2(what.find("at least 1") != std::string::npos, what.c_str());
+        }
+        // The same layout with one mode (nModes, u32 at offset 30) and a 1 x 0 motion matrix
+        // (its row count, u32 at offset 34) is a valid empty result and encodes back to the
+        // very same bytes.
+        Bytes one = blob;
+        one[30] = 1;
+        one[34] = 1;
+        const MotionCells m = decodeMotionCells(one, "one mode");
+        QCOMPARE(m.nModes, 1);
+        QCOMPARE(m.nCells(), std::size_t(0));
+        QVERIFY(encodeMotionCells(m) == one);
+    }
+
     // ---- the issue's damaged files (tests/data/cache) ----
     void damagedFilesOfTheIssue()
     {

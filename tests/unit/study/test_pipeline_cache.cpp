@@ -13,6 +13,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -292,6 +293,71 @@ private slots:
         QCOMPARE(stage(second, "motions pair").source, std::string("computed"));
         QCOMPARE(stage(second, "statistics").source, std::string("from cache"));
         compareGrids(first, second);
+    }
+
+    /// A cache used read-only (issue 15, item 9) is named in the run's warnings, which go to
+    /// summary.json and the GUI's messages: its hits are served, what the run computes (the
+    /// pair's motions, damaged here) is not stored, and the file is left as it was.
+    void readOnlyCacheIsInTheRunsWarnings()
+    {
+        const fs::path cache = cacheCopy("readonly");
+        const StudyResults& first = m_first;
+        const store::Bytes damaged(7, 0xab);
+        {
+            store::Cache c = store::Cache::open(cache);
+            c.storeBlob(store::kBlobMotion, first.resultProvenance[0].key, damaged);
+        }
+        PipelineOptions o;
+        o.cachePath = cache;
+        o.cacheReadOnly = true;
+        Feedback fb;
+        const StudyResults r = runStudy(m_study, o, fb);
+        QCOMPARE(r.solverCalls, 0);
+        QCOMPARE(r.motionSolves, 1);
+        QCOMPARE(stage(r, "motions pair").source, std::string("computed"));
+        compareGrids(first, r);
+        const std::string said = "the cache " + cache.string() +
+                                 " is read-only (it was opened read-only): results found in it "
+                                 "are used, results computed now are not stored";
+        QCOMPARE(std::count(r.warnings.begin(), r.warnings.end(), said), std::ptrdiff_t(1));
+        for (const std::string& w : first.warnings) // a writable cache is not mentioned
+            QVERIFY2(w.find("read-only") == std::string::npos, w.c_str());
+        store::Cache c = store::Cache::open(cache);
+        const auto kept = c.loadBlob(store::kBlobMotion, first.resultProvenance[0].key);
+        QVERIFY(kept && kept->data == damaged); // not replaced by the read-only run
+    }
+
+    /// Static stability (docs/cli.md, "Static stability"; issue 15, item 8): a run on a
+    /// statically unstable vessel is refused before any work (not even the cache file is
+    /// made), naming the study file, the key, the vessel and its GM; the scene
+    /// (StabilityRule::Report) keeps the vessel with the same text as a warning. The ship with G
+    /// 10 m above the waterline: KB = T/2 = 0.75 m, BM_T = B²/(12T) = 16/18 m, KG = 11.5 m, so
+    /// GM_T = 0.75 + 0.889 - 11.5 = -9.861 m (the box's hydrostatics are exact to rounding).
+    void unstableVesselIsRefusedBeforeAnyWork()
+    {
+        writeText(m_dir / "ship_high.json",
+                  boxVessel("ship_high", "ship.gdf", 1025.0 * 20 * 4 * 1.5, 1.5, 10.0, 1.6, 5.0,
+                            20.0, 4.0, R"("crane_tip": [0, -2.5, 6])"));
+        Study s = m_study;
+        s.ship = m_dir / "ship_high.json";
+        const fs::path cache = m_dir / "unstable.sqlite";
+        try {
+            run(s, cache);
+            QFAIL("a statically unstable ship was run");
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            const std::string head = (m_dir / "study.davit").string() +
+                                     ": key 'ship': vessel 'ship_high' is statically unstable "
+                                     "in roll (KG = 11.500 m";
+            QVERIFY2(what.rfind(head, 0) == 0, what.c_str());
+            QVERIFY2(what.find("GM_T = -9.861 m") != std::string::npos, what.c_str());
+        }
+        QVERIFY(!fs::exists(cache));
+        const StudySetup setup = prepareStudy(s, StabilityRule::Report);
+        int said = 0;
+        for (const std::string& w : setup.warnings)
+            said += w.find("vessel 'ship_high' is statically unstable in roll") == 0;
+        QCOMPARE(said, 1);
     }
 };
 
