@@ -123,9 +123,13 @@ double number(const TextFile& f, int line, std::string_view tok, const char* wha
 long integer(const TextFile& f, int line, std::string_view tok, const char* what)
 {
     const double v = number(f, line, tok, what);
-    if (v != std::floor(v) || std::abs(v) > 2e9)
+    if (v != std::floor(v))
         f.fail(line,
                std::string("expected an integer for ") + what + ", found '" + show(tok) + "'");
+    if (std::abs(v) > 2e9)
+        f.fail(line,
+               std::string(what) + " is out of range (got " + show(tok) + ", limit |x| <= 2e9)",
+               "fix the number: no mesh holds that many panels or vertices");
     return static_cast<long>(v);
 }
 

@@ -197,7 +197,7 @@ void Study::validate() const
     check(cases <= 1e6, "speeds_kn × headings_deg × omega_rad_s", "are too many motion cases",
           formatNumber(cases), "at most 1e6", "give fewer speeds, headings or frequencies");
     for (std::size_t i = 0; i < speeds.size(); ++i)
-        check(speeds[i] >= 0 && speeds[i] < knotsToMs(60), "speeds_kn[" + std::to_string(i) + "]",
+        check(speeds[i] >= 0 && speeds[i] <= knotsToMs(60), "speeds_kn[" + std::to_string(i) + "]",
               "(ship speed) is out of range", formatNumber(msToKnots(speeds[i])) + " kn",
               "0 .. 60 kn", "fix speeds_kn");
     for (std::size_t i = 0; i < headings.size(); ++i)

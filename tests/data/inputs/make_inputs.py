@@ -93,6 +93,10 @@ gdf("box_coords_1e300.gdf", box_wet(), "box_wet.gdf with every coordinate times 
 # One corner of one triangle (corner 2 of triangle 27, on the starboard side) moved far
 # forward onto the waterline, to x = 3.4e9 m (beyond the readers' coordinate limit of 1e7 m)
 # and to x = 3.4e4 m (within it: refused by the extent check before paving).
+# A header that claims 2^31 - 1 panels (beyond the readers' 2e9 limit for any count).
+with open("box_npan_huge.gdf", "w") as f:
+    f.write("box with an absurd panel count\n1 9.80665   ULEN GRAV\n0 0   ISX ISY\n"
+            "2147483647   NPAN\n-2 -1 -1\n")
 stl("box_stray_vertex_3e9.stl", box_wet(), (27, 2, (3.4e9, -1.0, 0.0)))
 stl("box_stray_vertex_3e4.stl", box_wet(), (27, 2, (3.4e4, -1.0, 0.0)))
 
