@@ -92,6 +92,12 @@ int runRun(Args& args)
         throw UsageError("--cache and --no-cache exclude each other");
 
     const Study study = readStudy(pos[0]);
+    {
+        std::error_code ec;
+        if (fs::exists(*out, ec) && !fs::is_directory(*out, ec))
+            throw InputError("--out '" + *out + "' exists and is not a folder", {}, {},
+                             "give a folder for the results");
+    }
     PipelineOptions options;
     if (!noCache)
         options.cachePath = cacheOpt ? fs::path(*cacheOpt) : defaultCachePath();

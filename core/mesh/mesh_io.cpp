@@ -1,6 +1,8 @@
 #include "mesh/mesh_io.h"
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/text.h"
 #include "mesh/mesh_ops.h"
 
 #include <Eigen/Geometry>
@@ -11,8 +13,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string_view>
 #include <unordered_map>
 
@@ -24,28 +24,12 @@ namespace {
 
 std::string readWholeFile(const fs::path& path)
 {
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        throw FileError(path.string(), 0, "mesh file does not exist", "check the path");
-    if (fs::is_directory(path, ec))
-        throw FileError(path.string(), 0, "is a folder, not a mesh file", "give a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw FileError(path.string(), 0, "cannot open the mesh file", "check permissions");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    return readInputFile(path, "mesh file", kMeshFileLimit);
 }
 
-/// A printable, shortened copy of a token for messages (binary garbage becomes '?').
 std::string show(std::string_view tok)
 {
-    std::string s;
-    for (char c : tok.substr(0, 24))
-        s += (static_cast<unsigned char>(c) >= 32 && static_cast<unsigned char>(c) < 127) ? c : '?';
-    if (tok.size() > 24)
-        s += "...";
-    return s;
+    return printable(tok, 24);
 }
 
 /// Lines of a text file with 1-based numbers; tokens split on blanks, tabs and commas.
@@ -139,9 +123,13 @@ double number(const TextFile& f, int line, std::string_view tok, const char* wha
 long integer(const TextFile& f, int line, std::string_view tok, const char* what)
 {
     const double v = number(f, line, tok, what);
-    if (v != std::floor(v) || std::abs(v) > 2e9)
+    if (v != std::floor(v))
         f.fail(line,
                std::string("expected an integer for ") + what + ", found '" + show(tok) + "'");
+    if (std::abs(v) > 2e9)
+        f.fail(line,
+               std::string(what) + " is out of range (got " + show(tok) + ", limit |x| <= 2e9)",
+               "fix the number: no mesh holds that many panels or vertices");
     return static_cast<long>(v);
 }
 
@@ -199,64 +187,55 @@ void mirrorInPlace(std::vector<Eigen::Vector3d>& verts, std::vector<Panel>& pane
     }
 }
 
+/// The coordinates after the load-time transform must be finite, within kMaxMeshCoordinate
+/// and the mesh at least kMinMeshExtent across: what is outside is a unit error or a stray
+/// vertex, and would overflow or underflow the hydrostatics.
+void checkCoordinates(const std::vector<Eigen::Vector3d>& verts, const MeshLoadOptions& o,
+                      const std::string& name)
+{
+    if (verts.empty())
+        return;
+    const std::string transform =
+        o.scale != 1.0 ? " after --scale " + formatNumber(o.scale) : std::string();
+    Eigen::Vector3d lo = verts.front(), hi = verts.front();
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+        const Eigen::Vector3d& v = verts[i];
+        const double m = v.cwiseAbs().maxCoeff();
+        if (!(m <= kMaxMeshCoordinate))
+            throw FileError(name, 0,
+                            "vertex " + std::to_string(i + 1) + " lies at (" + formatNumber(v.x()) +
+                                ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + ") m" +
+                                transform,
+                            formatNumber(m) + " m",
+                            "|coordinate| <= " + formatNumber(kMaxMeshCoordinate) + " m",
+                            "check the file's units (ULEN, --scale) or remove the stray vertex");
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    const double extent = (hi - lo).maxCoeff();
+    if (!(extent >= kMinMeshExtent))
+        throw FileError(name, 0,
+                        "the mesh is only " + formatNumber(extent) + " m across" + transform,
+                        formatNumber(extent) + " m", ">= " + formatNumber(kMinMeshExtent) + " m",
+                        "check the file's units (ULEN, --scale)");
+}
+
 PanelMesh finish(std::vector<Eigen::Vector3d> verts, std::vector<Panel> panels,
-                 const MeshLoadOptions& o, const std::string& name)
+                 const MeshLoadOptions& o, const fs::path& path)
 {
     DAVIT_REQUIRE(std::isfinite(o.scale) && o.scale > 0, "mesh scale factor must be positive",
-                  std::to_string(o.scale), "> 0", "give a positive scale (0.001 for mm)");
+                  formatNumber(o.scale), "> 0", "give a positive scale (0.001 for mm)");
+    DAVIT_REQUIRE(o.translation.allFinite() && o.rotation.allFinite(),
+                  "the mesh translation and rotation must be finite", {}, "finite numbers",
+                  "give finite numbers");
     for (auto& v : verts)
         v = o.rotation * (o.scale * v) + o.translation;
+    checkCoordinates(verts, o, path.string());
     PanelMesh mesh(std::move(verts), std::move(panels));
-    mesh.name = name;
+    mesh.name = path.filename().string();
     if (o.mergeVertices)
         mergeCoincidentVertices(mesh, relativeTolerance(mesh, o.mergeTolerance));
     return mesh;
-}
-
-void writeAtomically(const fs::path& path, const std::string& data)
-{
-    const fs::path tmp = path.string() + ".tmp~";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw FileError(path.string(), 0, "cannot create the output file",
-                            "check that the folder exists and is writable");
-        out.write(data.data(), static_cast<std::streamsize>(data.size()));
-        out.close();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw FileError(path.string(), 0, "writing failed (disk full?)");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw FileError(path.string(), 0, "cannot replace the output file: " + ec.message());
-    }
-}
-
-std::string lower(std::string s)
-{
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-    return s;
-}
-
-void appendNumber(std::string& s, double v)
-{
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v == 0.0 ? 0.0 : v);
-    s += buf;
-}
-
-void appendPoint(std::string& s, const Eigen::Vector3d& p)
-{
-    appendNumber(s, p.x());
-    s += ' ';
-    appendNumber(s, p.y());
-    s += ' ';
-    appendNumber(s, p.z());
 }
 
 } // namespace
@@ -356,7 +335,7 @@ PanelMesh readGdf(const fs::path& path, const MeshLoadOptions& options, MeshFile
     }
     if (info)
         *info = fi;
-    return finish(std::move(verts), std::move(panels), options, path.filename().string());
+    return finish(std::move(verts), std::move(panels), options, path);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -440,7 +419,7 @@ PanelMesh readNemoh(const fs::path& path, const MeshLoadOptions& options, MeshFi
         mirrorInPlace(verts, panels, 1);
     if (info)
         *info = fi;
-    return finish(std::move(verts), std::move(panels), options, path.filename().string());
+    return finish(std::move(verts), std::move(panels), options, path);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -483,7 +462,7 @@ PanelMesh readStlBinary(const fs::path& path, const std::string& data, const Mes
         const int b = static_cast<int>(3 * i);
         panels[i].vertices = {b, b + 1, b + 2, -1};
     }
-    return finish(std::move(verts), std::move(panels), o, path.filename().string());
+    return finish(std::move(verts), std::move(panels), o, path);
 }
 
 PanelMesh readStlAscii(const fs::path& path, const MeshLoadOptions& o, MeshFileInfo& fi)
@@ -500,7 +479,7 @@ PanelMesh readStlAscii(const fs::path& path, const MeshLoadOptions& o, MeshFileI
         auto t = TextFile::tokens(f.line(i));
         if (t.empty())
             continue;
-        const std::string kw = lower(std::string(t[0]));
+        const std::string kw = toLower(std::string(t[0]));
         auto expect = [&](const char* what) {
             f.fail(i, std::string("expected '") + what + "', found '" + show(t[0]) + "'" +
                           (panels.empty()
@@ -572,7 +551,7 @@ PanelMesh readStlAscii(const fs::path& path, const MeshLoadOptions& o, MeshFileI
     if (panels.empty())
         f.fail(0, "the STL holds no triangles");
     fi.panelsInFile = static_cast<int>(panels.size());
-    return finish(std::move(verts), std::move(panels), o, path.filename().string());
+    return finish(std::move(verts), std::move(panels), o, path);
 }
 
 } // namespace
@@ -592,7 +571,7 @@ PanelMesh readStl(const fs::path& path, const MeshLoadOptions& options, MeshFile
         std::size_t i = 0;
         while (i < data.size() && std::isspace(static_cast<unsigned char>(data[i])))
             ++i;
-        binary = lower(data.substr(i, 5)) != "solid";
+        binary = toLower(data.substr(i, 5)) != "solid";
     }
     m = binary ? readStlBinary(path, data, options, fi) : readStlAscii(path, options, fi);
     if (info)
@@ -602,123 +581,14 @@ PanelMesh readStl(const fs::path& path, const MeshLoadOptions& options, MeshFile
 
 PanelMesh readMesh(const fs::path& path, const MeshLoadOptions& options, MeshFileInfo* info)
 {
-    const std::string ext = lower(path.extension().string());
+    checkInputFile(path, "mesh file", kMeshFileLimit); // a folder or device before its name
+    const std::string ext = toLower(path.extension().string());
     if (ext == ".gdf")
         return readGdf(path, options, info);
     if (ext == ".dat" || ext == ".nemoh")
         return readNemoh(path, options, info);
     if (ext == ".stl" || ext == ".stlb")
         return readStl(path, options, info);
-    throw FileError(path.string(), 0, "unknown mesh format '" + ext + "'",
-                    "use .gdf (WAMIT), .dat (NEMOH) or .stl");
-}
-
-// ---------------------------------------------------------------------------------------------
-void writeGdf(const PanelMesh& mesh, const fs::path& path, double ulen, double gravity)
-{
-    std::string s;
-    s.reserve(static_cast<std::size_t>(mesh.nPanels()) * 300 + 200);
-    s += "Davit panel mesh" + (mesh.name.empty() ? std::string() : ": " + mesh.name) + "\n";
-    appendNumber(s, ulen);
-    s += ' ';
-    appendNumber(s, gravity);
-    s += "   ULEN GRAV\n0 0   ISX ISY\n" + std::to_string(mesh.nPanels()) + "   NPAN\n";
-    for (int i = 0; i < mesh.nPanels(); ++i) {
-        const Panel& p = mesh.panel(i);
-        for (int k = 0; k < 4; ++k) {
-            const int v = p.vertices[static_cast<std::size_t>(std::min(k, p.nVertices() - 1))];
-            appendPoint(s, mesh.vertex(v));
-            s += '\n';
-        }
-    }
-    writeAtomically(path, s);
-}
-
-void writeNemoh(const PanelMesh& mesh, const fs::path& path)
-{
-    std::string s = "2 0\n";
-    for (int i = 0; i < mesh.nVertices(); ++i) {
-        s += std::to_string(i + 1) + ' ';
-        appendPoint(s, mesh.vertex(i));
-        s += '\n';
-    }
-    s += "0 0. 0. 0.\n";
-    for (int i = 0; i < mesh.nPanels(); ++i) {
-        const Panel& p = mesh.panel(i);
-        const int n = p.nVertices();
-        for (int k = 0; k < 4; ++k)
-            s += std::to_string(p.vertices[static_cast<std::size_t>(k < n ? k : 0)] + 1) +
-                 (k < 3 ? " " : "\n");
-    }
-    s += "0 0 0 0\n";
-    writeAtomically(path, s);
-}
-
-void writeStl(const PanelMesh& mesh, const fs::path& path, bool binary)
-{
-    std::vector<std::array<int, 3>> tris;
-    tris.reserve(static_cast<std::size_t>(mesh.nPanels()) * 2);
-    for (const Panel& p : mesh.panels()) {
-        tris.push_back({p.vertices[0], p.vertices[1], p.vertices[2]});
-        if (p.nVertices() == 4)
-            tris.push_back({p.vertices[0], p.vertices[2], p.vertices[3]});
-    }
-    std::string s;
-    if (binary) {
-        s.assign(84 + 50 * tris.size(), '\0');
-        const std::string head = "Davit binary STL " + mesh.name;
-        std::memcpy(s.data(), head.data(), std::min<std::size_t>(80, head.size()));
-        const std::uint32_t n = static_cast<std::uint32_t>(tris.size());
-        std::memcpy(s.data() + 80, &n, 4);
-        char* q = s.data() + 84;
-        for (const auto& t : tris) {
-            const Eigen::Vector3d a = mesh.vertex(t[0]), b = mesh.vertex(t[1]),
-                                  c = mesh.vertex(t[2]);
-            Eigen::Vector3d nrm = (b - a).cross(c - a);
-            if (nrm.norm() > 0)
-                nrm.normalize();
-            float v[12];
-            for (int k = 0; k < 3; ++k) {
-                v[k] = static_cast<float>(nrm[k]);
-                v[3 + k] = static_cast<float>(a[k]);
-                v[6 + k] = static_cast<float>(b[k]);
-                v[9 + k] = static_cast<float>(c[k]);
-            }
-            std::memcpy(q, v, sizeof v);
-            q += 50;
-        }
-    } else {
-        s = "solid davit\n";
-        for (const auto& t : tris) {
-            const Eigen::Vector3d a = mesh.vertex(t[0]), b = mesh.vertex(t[1]),
-                                  c = mesh.vertex(t[2]);
-            Eigen::Vector3d nrm = (b - a).cross(c - a);
-            if (nrm.norm() > 0)
-                nrm.normalize();
-            s += "facet normal ";
-            appendPoint(s, nrm);
-            s += "\n outer loop\n";
-            for (const auto* v : {&a, &b, &c}) {
-                s += "  vertex ";
-                appendPoint(s, *v);
-                s += '\n';
-            }
-            s += " endloop\nendfacet\n";
-        }
-        s += "endsolid davit\n";
-    }
-    writeAtomically(path, s);
-}
-
-void writeMesh(const PanelMesh& mesh, const fs::path& path)
-{
-    const std::string ext = lower(path.extension().string());
-    if (ext == ".gdf")
-        return writeGdf(mesh, path);
-    if (ext == ".dat" || ext == ".nemoh")
-        return writeNemoh(mesh, path);
-    if (ext == ".stl")
-        return writeStl(mesh, path, false);
     throw FileError(path.string(), 0, "unknown mesh format '" + ext + "'",
                     "use .gdf (WAMIT), .dat (NEMOH) or .stl");
 }

@@ -10,3 +10,9 @@ add_test(NAME test_cli_omega_e_zero
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/omega_e_zero_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/omega_e_zero_test.cmake)
 set_tests_properties(test_cli_omega_e_zero PROPERTIES LABELS unit TIMEOUT 300)
+
+# Hostile input (issue 15): the cases of tests/data/inputs/cli_cases.txt and a few made here.
+davit_add_test(NAME test_cli_inputs SOURCES test_cli_inputs.cpp LIBS Qt6::Core LABELS unit
+               TIMEOUT 600)
+target_compile_definitions(test_cli_inputs PRIVATE DAVIT_CLI="$<TARGET_FILE:davit-cli>")
+add_dependencies(test_cli_inputs davit-cli)
