@@ -31,8 +31,9 @@ struct HydroBodyInfo {
 
 /// An incident regular wave of the encounter-frequency scattering problem (forward speed,
 /// core/motion/forward_speed.h): direction μ it travels (rad, conventions.md) and its own wave
-/// frequency ω₀ (rad/s, wave number k₀ = ω₀²/g in deep water). Unit amplitude, potential
-/// φ_I = (i g/ω₀) e^{k₀ z} e^{−i k₀ (x cos μ + y sin μ)} (study frame).
+/// frequency ω₀ (rad/s; wave number k₀ = ω₀²/g in deep water, k₀ tanh k₀h = ω₀²/g at depth h).
+/// Unit amplitude, potential φ_I = (i g/ω₀) e^{k₀ z} e^{−i k₀ (x cos μ + y sin μ)} (study
+/// frame; at depth h the factor e^{k₀ z} is cosh k₀(z + h) / cosh k₀h).
 struct IncidentWave {
     double direction = 0.0; ///< μ, rad
     double omega = 0.0;     ///< ω₀, rad/s, > 0
@@ -85,7 +86,8 @@ struct HydroFrequencyResult {
     /// 3p + 0, 1, 2 = x, y, z components of point p, study axes), scattered per unit incident
     /// wave amplitude (incident NOT included; nVelPoints x nHeadings, 3·nVelPoints x
     /// nHeadings), and the incident wave itself, φ_I = (i g/ω) e^{Kz} e^{−iK(x cos μ + y sin μ)}
-    /// and ∇φ_I (same shapes as scattered). Total diffraction field = incident + scattered.
+    /// (at depth h: k with k tanh kh = K in place of K, and cosh k(z+h)/cosh kh in place of
+    /// e^{Kz}) and ∇φ_I (same shapes as scattered). Total diffraction field = incident + scattered.
     Eigen::MatrixXcd radiatedPotential;
     Eigen::MatrixXcd diffractedPotential;
     Eigen::MatrixXcd incidentPotential;
@@ -129,17 +131,22 @@ struct HydroDatabase {
     std::vector<double> headings; ///< rad, relative sea direction μ
     double rho = 1025.0;
     double g = 9.80665;
-    double depth = std::numeric_limits<double>::infinity(); ///< m; infinity = deep water
+    /// Water depth h of the solution (m; the sea floor at z = −h); infinity = deep water.
+    double depth = std::numeric_limits<double>::infinity();
     bool lids = true;
     /// Points (study frame, z ignored: on the calm free surface) where elevation is computed.
     std::vector<Eigen::Vector3d> fieldPoints;
     /// Points (study frame, z <= 0) where potential and velocity are computed.
     std::vector<Eigen::Vector3d> velocityPoints;
     std::vector<HydroFrequencyResult> frequencies; ///< ascending omega
-    Eigen::MatrixXd addedMassZero;     ///< ω -> 0 limit (6N x 6N), empty if not computed
+    /// ω -> 0 limit (6N x 6N), empty if not computed. At finite depth the regular part of the
+    /// rigid-lid channel problem (hydro/bem/solver.h): the true heave, roll and pitch entries
+    /// diverge like −ln ω there (A(ω) − A(0) ≈ −(ρ/2πh)[ln(k0h/2) + γ] Q Qᵀ).
+    Eigen::MatrixXd addedMassZero;
     Eigen::MatrixXd addedMassInfinity; ///< ω -> ∞ limit (6N x 6N), empty if not computed
     /// Scattering at encounter frequency 0 (K = 0: rigid free surface, ∂φ/∂z = 0 on z = 0) of
     /// the waves HydroOptions::scatteringWavesZero asked for (ScatteringSet); empty when none.
+    /// At finite depth the regular part, as addedMassZero.
     ScatteringSet scatteringZero;
     HydroChecks checks;
     /// Mirror planes the solver exploited: "none", "y = 0", "x = 0", "y = 0 and x = 0".

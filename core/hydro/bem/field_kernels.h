@@ -25,6 +25,15 @@
 // else 10 (relative error ~1e-6, 1e-5, 1e-3 of the wave part for smooth G_w).
 // Limitation: x must not lie ON a panel (solid angle jump), and close to a panel on z = 0 the
 // wave part's logarithmic singularity is only resolved to the 10-point rule.
+//
+// Finite depth h (WaveKernel with tables): G = 1/r + 1/r₁ + 1/r₂ + W (kernels.h); the floor
+// image 1/r₂ exactly as the surface image, at the point mirrored in z = −h (gradients mirrored
+// in z); W by the same Gauss rule, its value and first derivatives from FiniteDepthGreen and
+// the second derivatives that ∇_x ∂W/∂n_ξ needs by central differences of those derivatives
+// (one-sided, second order, within a step of z = 0 or z = −h) with the step 1e-3 of the
+// smallest of h, 1/k0 and the distance to the free-surface image of x, i.e. ~1e-6 relative
+// truncation and ~1e-9/(step h²) of table noise. Above the table limit (Kh > 200) the deep-water
+// function is used as in kernels.h.
 
 #include "hydro/bem/kernels.h"
 
@@ -43,5 +52,9 @@ struct FieldInfluence {
 /// Influence of `panel` at x (z <= 0; a round-off excess up to 1e-9 m is clamped) for the
 /// deep-water Green function with wavenumber K >= 0 (K = 0: Rankine parts only, G_w = 0).
 FieldInfluence fieldInfluence(const Eigen::Vector3d& x, const SolverPanel& panel, double K);
+/// The same for the Green function of `kernel` (deep water: exactly the overload above; finite
+/// depth: x within −h <= z <= 0, a round-off excess up to 1e-9 (1 + h) m clamped).
+FieldInfluence fieldInfluence(const Eigen::Vector3d& x, const SolverPanel& panel,
+                              const WaveKernel& kernel);
 
 } // namespace davit::bem

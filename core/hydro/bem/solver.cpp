@@ -25,6 +25,8 @@
 #include "hydro/bem/placement.h"
 #include "hydro/bem/symmetry.h"
 #include "hydro/bem/workspace.h"
+#include "hydro/green/dispersion.h"
+#include "hydro/green/strip_images.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -35,6 +37,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
 extern "C" void zgemm_(const char* transa, const char* transb, const int* m, const int* n,
                        const int* k, const std::complex<double>* alpha,
@@ -106,6 +109,7 @@ struct Problem {
     int nGap = 0;
     double gapEps = 0.0; ///< ε of the damped free-surface condition on the gap lid
     int nBodies = 0;
+    double depth = std::numeric_limits<double>::infinity(); ///< m; +∞ deep water
     std::vector<Eigen::Vector3d> refPoints;
     std::vector<Vector6d> normal6;                  ///< hull panels: (n, (x - x_ref) × n)
     std::vector<std::vector<QuadPoint>> quadrature; ///< hull panels, weights sum to the area
@@ -117,6 +121,7 @@ struct Problem {
     int nRep() const { return sym.nOrbits; }
     int G() const { return sym.groupSize; }
     int nModes() const { return 6 * nBodies; }
+    bool finiteDepth() const { return depth < std::numeric_limits<double>::infinity(); }
 };
 
 std::vector<QuadPoint> panelQuadrature(const SolverPanel& p)
@@ -152,11 +157,49 @@ std::vector<QuadPoint> panelQuadrature(const SolverPanel& p)
     return q;
 }
 
+/// The smallest keel clearance relative to the panel size, for the warning of seaFloorCheck.
+struct KeelClearance {
+    double ratio = std::numeric_limits<double>::infinity();
+    double clearance = 0.0, size = 0.0;
+    std::string where;
+};
+
+/// The panel against the sea floor z = −h (solver.h): below it, or facing down and touching it
+/// (the keel on the floor), is an InputError; a downward-facing panel closer to the floor than
+/// its own size is remembered for one warning.
+void seaFloorCheck(const SolverPanel& sp, const std::string& where, double h, double zTol,
+                   KeelClearance& worst)
+{
+    double zMin = 0.0;
+    for (int k = 0; k < sp.nCorners; ++k)
+        zMin = std::min(zMin, sp.corners[static_cast<std::size_t>(k)].z());
+    DAVIT_REQUIRE(zMin >= -h - zTol, where + " reaches below the sea floor",
+                  "z = " + fmt(zMin, "%.6g") + " m",
+                  "z >= " + fmt(-h, "%.6g") + " m (depth " + fmt(h, "%.6g") + " m)",
+                  "give the true water depth, or check the draft and the mesh's vertical origin "
+                  "(z = 0 is the calm waterline)");
+    const double nz = sp.geometry.normal.z();
+    DAVIT_REQUIRE(!(nz < -1e-3 && zMin <= -h + zTol),
+                  where + " touches the sea floor from above (the keel rests on the floor: no "
+                          "water under it)",
+                  "z = " + fmt(zMin, "%.6g") + " m, depth " + fmt(h, "%.6g") + " m",
+                  "a clearance above z = " + fmt(-h, "%.6g") + " m",
+                  "give a larger depth, or mesh a bottom-mounted body without the panels that "
+                  "rest on the floor (its walls may stand on it)");
+    if (nz < -0.5) {
+        const double c = zMin + h, size = 2.0 * sp.geometry.radius;
+        if (c / size < worst.ratio)
+            worst = {c / size, c, size, where};
+    }
+}
+
 Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& options,
                      std::vector<std::string>& warnings)
 {
     Problem pb;
     pb.nBodies = static_cast<int>(bodies.size());
+    pb.depth = options.depth;
+    KeelClearance keel;
     std::vector<SolverPanel> lids;
     double extent = 0.0;
     for (const HydroBody& b : bodies)
@@ -193,6 +236,8 @@ Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& o
             DAVIT_REQUIRE(sp.geometry.area > 1e-12 * std::max(extent * extent, 1e-12),
                           where + " has zero area", fmt(sp.geometry.area) + " m²", "> 0",
                           "remove degenerate panels or re-mesh");
+            if (pb.finiteDepth())
+                seaFloorCheck(sp, where, pb.depth, zTol, keel);
             if (sp.lid) {
                 for (int k = 0; k < sp.nCorners; ++k)
                     DAVIT_REQUIRE(std::abs(sp.corners[static_cast<std::size_t>(k)].z()) <= zTol,
@@ -221,6 +266,11 @@ Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& o
     }
     if (!options.useLids)
         warnings.push_back("lids are off: irregular-frequency spikes may appear");
+    if (keel.ratio < 1.0)
+        warnings.push_back("keel clearance " + fmt(keel.clearance) + " m under " + keel.where +
+                           " is smaller than its size " + fmt(keel.size) +
+                           " m: the flow between the keel and the sea floor is resolved "
+                           "poorly; refine the bottom panels to about the clearance");
     pb.nHull = static_cast<int>(pb.panels.size());
     pb.nLid = static_cast<int>(lids.size());
     pb.panels.insert(pb.panels.end(), lids.begin(), lids.end());
@@ -352,14 +402,55 @@ struct LimitSystems {
     int cols0() const { return static_cast<int>(b0.cols()); }
 };
 
-/// Unit incident wave (direction mu, own frequency w0, deep water k0 = w0²/g) on the hull
-/// panels: the panel-mean potential ∫φ_I dS / A (Froude–Krylov) and the diffraction normal
-/// velocity σ_D = −∂φ_I/∂n (exact for the plane wave on a flat panel: ∂φ_I/∂n = (∇ log φ_I · n)
-/// times the mean), φ_I = (i g/ω₀) e^{k₀z} e^{−ik₀(x cos μ + y sin μ)}.
+struct IncidentValue {
+    cd phi;
+    Eigen::Vector3cd grad;
+};
+
+/// The unit-amplitude incident wave at finite depth h (hydro_result.h IncidentWave) at x
+/// (z clamped into [−h, 0]): φ_I = (i g/ω₀) cosh k(z+h)/cosh kh e^{−ik(x cos μ + y sin μ)} and
+/// ∇φ_I = (−ik cos μ, −ik sin μ, k tanh k(z+h)) φ_I, k the propagating root of ω₀. The
+/// hyperbolic ratios are written with e^{kz} and e^{−2k(z+h)}, e^{−2kh} (no overflow).
+IncidentValue incidentWave(const Eigen::Vector3d& x, double mu, double w0, double k, double g,
+                           double h)
+{
+    const cd I(0.0, 1.0);
+    const double z = std::clamp(x.z(), -h, 0.0);
+    const double eb = std::exp(-2.0 * k * (z + h)), eh = std::exp(-2.0 * k * h);
+    const double ratio = std::exp(k * z) * (1.0 + eb) / (1.0 + eh); // cosh k(z+h) / cosh kh
+    const double cm = std::cos(mu), sm = std::sin(mu);
+    IncidentValue v;
+    v.phi = I * (g / w0) * ratio * std::exp(-I * k * (x.x() * cm + x.y() * sm));
+    v.grad = Eigen::Vector3cd(-I * k * cm * v.phi, -I * k * sm * v.phi,
+                              k * (1.0 - eb) / (1.0 + eb) * v.phi);
+    return v;
+}
+
+/// Unit incident wave (direction mu, own frequency w0) on the hull panels: the panel-mean
+/// potential ∫φ_I dS / A (Froude–Krylov) and the diffraction normal velocity σ_D = −∂φ_I/∂n.
+/// Deep water φ_I = (i g/ω₀) e^{k₀z} e^{−ik₀(x cos μ + y sin μ)}, k₀ = ω₀²/g: ∂φ_I/∂n =
+/// (∇ log φ_I · n) times the mean, exact on a flat panel. Finite depth: incidentWave() at the
+/// panel's quadrature points (∇ log φ_I varies with z through tanh k(z+h)).
 void incidentOnPanels(const Problem& pb, double g, double mu, double w0,
                       Eigen::Ref<Eigen::VectorXcd> phiMean, Eigen::Ref<Eigen::VectorXcd> sigma)
 {
     const cd I(0.0, 1.0);
+    if (pb.finiteDepth()) {
+        const double k = propagatingWaveNumber(w0 * w0 / g, pb.depth);
+        for (int p = 0; p < pb.nHull; ++p) {
+            const auto& sp = pb.panels[static_cast<std::size_t>(p)];
+            cd sumPhi = 0.0, sumDn = 0.0;
+            for (const QuadPoint& q : pb.quadrature[static_cast<std::size_t>(p)]) {
+                const IncidentValue v = incidentWave(q.x, mu, w0, k, g, pb.depth);
+                sumPhi += q.w * v.phi;
+                const Eigen::Vector3d& nn = sp.geometry.normal;
+                sumDn += q.w * (v.grad.x() * nn.x() + v.grad.y() * nn.y() + v.grad.z() * nn.z());
+            }
+            phiMean(p) = sumPhi / sp.geometry.area;
+            sigma(p) = -sumDn / sp.geometry.area;
+        }
+        return;
+    }
     const double k0 = w0 * w0 / g;
     const double cm = std::cos(mu), sm = std::sin(mu);
     for (int p = 0; p < pb.nHull; ++p) {
@@ -420,6 +511,15 @@ void assembleRankine(const Problem& pb, bool limits, const Eigen::MatrixXd& zero
         ls.b0.resize(nRH, sigP0.cols());
         ls.bInf.resize(nRH, sigP.cols());
     }
+    // Finite depth: the floor image 1/r₂ belongs to the Rankine part; the ω -> 0 system adds
+    // the channel function's regular part W0 (kernel0), the ω -> ∞ one the strip images.
+    const bool fd = pb.finiteDepth();
+    std::unique_ptr<const bem::WaveKernel> kernel0;
+    std::vector<StripImage> images;
+    if (fd && limits) {
+        kernel0 = std::make_unique<const bem::WaveKernel>(0.0, pb.depth);
+        images = highFrequencyStripImages(pb.depth);
+    }
     for (int r0 = 0; r0 < nR; r0 += kBlockRows) {
         fb.checkCancelled();
         const int nb = std::min(kBlockRows, nR - r0);
@@ -434,17 +534,36 @@ void assembleRankine(const Problem& pb, bool limits, const Eigen::MatrixXd& zero
                     pb.panels[static_cast<std::size_t>(pb.sym.panel(r, 0))].geometry.centroid;
                 const Eigen::Vector3d xm(x.x(), x.y(), -x.z());
                 const bool lim = rr < nbH;
+                std::vector<double> d0(lim ? static_cast<std::size_t>(n) : 0);
                 std::vector<double> dInf(lim ? static_cast<std::size_t>(n) : 0);
+                const Eigen::Vector3d xf = fd ? bem::floorImage(x, pb.depth) : x;
                 for (int j = 0; j < n; ++j) {
                     const auto& pj = pb.panels[static_cast<std::size_t>(j)];
                     const bem::RankineValues a = bem::rankineIntegrals(x, pj);
                     const bem::RankineValues b = bem::rankineIntegrals(xm, pj);
                     rs.S(r, j) = a.source + b.source;
                     rs.D(r, j) = a.dipole + b.dipole;
+                    if (fd) {
+                        const bem::RankineValues c = bem::rankineIntegrals(xf, pj);
+                        rs.S(r, j) += c.source;
+                        rs.D(r, j) += c.dipole;
+                    }
                     if (lim && j < nH) {
-                        s0(rr, j) = a.source + b.source;
+                        s0(rr, j) = rs.S(r, j);
+                        d0[static_cast<std::size_t>(j)] = rs.D(r, j);
                         sInf(rr, j) = a.source - b.source;
                         dInf[static_cast<std::size_t>(j)] = a.dipole - b.dipole;
+                        if (fd) {
+                            const bem::WaveValues w = bem::waveIntegrals(x, pj, *kernel0);
+                            s0(rr, j) += w.g.real();
+                            d0[static_cast<std::size_t>(j)] += w.dgdn.real();
+                            for (const StripImage& im : images) {
+                                const Eigen::Vector3d p(x.x(), x.y(), im.zSign * x.z() + im.zShift);
+                                const bem::RankineValues c = bem::rankineIntegrals(p, pj);
+                                sInf(rr, j) += im.weight * c.source;
+                                dInf[static_cast<std::size_t>(j)] += im.weight * c.dipole;
+                            }
+                        }
                     }
                 }
                 if (!lim)
@@ -455,7 +574,7 @@ void assembleRankine(const Problem& pb, bool limits, const Eigen::MatrixXd& zero
                         for (int g = 0; g < G; ++g) {
                             const int j = pb.sym.panel(q, g);
                             const double chi = bem::MirrorSymmetry::character(c, g);
-                            acc0 += chi * rs.D(r, j);
+                            acc0 += chi * d0[static_cast<std::size_t>(j)];
                             accInf += chi * dInf[static_cast<std::size_t>(j)];
                         }
                         const double diag = q == r ? 2.0 * kPi : 0.0;
@@ -544,17 +663,25 @@ FieldPoints prepareFieldPoints(const Problem& pb, const std::vector<Eigen::Vecto
 #pragma omp parallel for schedule(dynamic, 1)
     for (int i = 0; i < nP; ++i)
         errors.run([&] {
+            const Eigen::Vector3d& x = fp.x[static_cast<std::size_t>(i)];
+            const Eigen::Vector3d xf = bem::floorImage(x, pb.depth); // finite depth only
             for (int j = 0; j < pb.nHull; ++j) {
                 // On z = 0 the image point coincides with the point: 1/r₁ = 1/r.
-                const auto a = bem::rankineIntegrals(fp.x[static_cast<std::size_t>(i)],
-                                                     pb.panels[static_cast<std::size_t>(j)]);
+                const SolverPanel& pj = pb.panels[static_cast<std::size_t>(j)];
+                const auto a = bem::rankineIntegrals(x, pj);
                 fp.rs(i, j) = 2.0 * a.source;
                 fp.rd(i, j) = 2.0 * a.dipole;
+                if (pb.finiteDepth()) {
+                    const auto c = bem::rankineIntegrals(xf, pj);
+                    fp.rs(i, j) += c.source;
+                    fp.rd(i, j) += c.dipole;
+                }
             }
             for (int d = 0; d < pb.nGap; ++d) {
                 const SolverPanel& pd = pb.panels[static_cast<std::size_t>(g0 + d)];
-                fp.rs(i, pb.nHull + d) =
-                    2.0 * bem::rankineIntegrals(fp.x[static_cast<std::size_t>(i)], pd).source;
+                fp.rs(i, pb.nHull + d) = 2.0 * bem::rankineIntegrals(x, pd).source;
+                if (pb.finiteDepth())
+                    fp.rs(i, pb.nHull + d) += bem::rankineIntegrals(xf, pd).source;
                 if (insidePanel2d(pd, fp.x[static_cast<std::size_t>(i)]))
                     fp.onGap[static_cast<std::size_t>(i)] = 1;
             }
@@ -597,8 +724,27 @@ void solveZeroFrequency(const Problem& pb, LimitSystems& ls, const FieldPoints& 
     z.fieldPotential.resize(nP, nW);
     if (nP > 0 && nW > 0) {
         const Eigen::MatrixXd sigma = zeroScatteringSigma(pb, opt);
-        const Eigen::MatrixXd pf =
-            (fp.rd * phi.rightCols(2 * nW) - fp.rs.leftCols(nH) * sigma) / (4.0 * kPi);
+        Eigen::MatrixXd pf;
+        if (!pb.finiteDepth()) {
+            pf = (fp.rd * phi.rightCols(2 * nW) - fp.rs.leftCols(nH) * sigma) / (4.0 * kPi);
+        } else { // + the regular part W0 of the channel function (solver.h)
+            Eigen::MatrixXd rd = fp.rd, rsH = fp.rs.leftCols(nH);
+            const bem::WaveKernel kernel0(0.0, pb.depth);
+            ParallelErrors errors;
+#pragma omp parallel for schedule(dynamic, 1)
+            for (int i = 0; i < nP; ++i)
+                errors.run([&] {
+                    for (int j = 0; j < nH; ++j) {
+                        const bem::WaveValues w =
+                            bem::waveIntegrals(fp.x[static_cast<std::size_t>(i)],
+                                               pb.panels[static_cast<std::size_t>(j)], kernel0);
+                        rsH(i, j) += w.g.real();
+                        rd(i, j) += w.dgdn.real();
+                    }
+                });
+            errors.rethrow("field points of the K = 0 scattering");
+            pf = (rd * phi.rightCols(2 * nW) - rsH * sigma) / (4.0 * kPi);
+        }
         for (int k = 0; k < nW; ++k)
             z.fieldPotential.col(k) = pf.col(2 * k).cast<cd>() + cd(0.0, 1.0) * pf.col(2 * k + 1);
     }
@@ -641,8 +787,8 @@ void fillNaN(HydroFrequencyResult& r, int nModes, int nHead, int nPts, int nVel,
 ///   4π ∇φ(x) = Σ_hull (∇D φ_j − ∇S σ_j) − iεK Σ_gap ∇S φ_d   (field_kernels.h).
 /// Radiation is solved per unit velocity: per unit motion amplitude multiply by iω.
 void velocityPoints(const Problem& pb, const HydroOptions& opt, double omega,
-                    const Eigen::MatrixXcd& phi, const Eigen::MatrixXcd& sigma,
-                    HydroFrequencyResult& out)
+                    const bem::WaveKernel& kernel, const Eigen::MatrixXcd& phi,
+                    const Eigen::MatrixXcd& sigma, HydroFrequencyResult& out)
 {
     const int nV = static_cast<int>(opt.velocityPoints.size());
     const int nH = pb.nHull, nM = pb.nModes(), nHd = static_cast<int>(opt.headings.size());
@@ -659,7 +805,7 @@ void velocityPoints(const Problem& pb, const HydroOptions& opt, double omega,
             Eigen::MatrixXcd d(4, nH), s(4, nH);
             for (int j = 0; j < nH; ++j) {
                 const bem::FieldInfluence f =
-                    bem::fieldInfluence(x, pb.panels[static_cast<std::size_t>(j)], K);
+                    bem::fieldInfluence(x, pb.panels[static_cast<std::size_t>(j)], kernel);
                 d(0, j) = f.dipole;
                 d.block(1, j, 3, 1) = f.gradDipole;
                 s(0, j) = f.source;
@@ -670,7 +816,7 @@ void velocityPoints(const Problem& pb, const HydroOptions& opt, double omega,
                 Eigen::MatrixXcd sg(4, pb.nGap);
                 for (int k = 0; k < pb.nGap; ++k) {
                     const bem::FieldInfluence f =
-                        bem::fieldInfluence(x, pb.panels[static_cast<std::size_t>(g0 + k)], K);
+                        bem::fieldInfluence(x, pb.panels[static_cast<std::size_t>(g0 + k)], kernel);
                     sg(0, k) = f.source;
                     sg.block(1, k, 3, 1) = f.gradSource;
                 }
@@ -688,8 +834,19 @@ void velocityPoints(const Problem& pb, const HydroOptions& opt, double omega,
     out.incidentPotential.resize(nV, nHd);
     out.incidentVelocity.resize(3 * nV, nHd);
     for (int h = 0; h < nHd; ++h) {
-        const double cm = std::cos(opt.headings[static_cast<std::size_t>(h)]);
-        const double sm = std::sin(opt.headings[static_cast<std::size_t>(h)]);
+        const double mu = opt.headings[static_cast<std::size_t>(h)];
+        if (pb.finiteDepth()) {
+            const double k = propagatingWaveNumber(K, pb.depth);
+            for (int i = 0; i < nV; ++i) {
+                const IncidentValue v = incidentWave(
+                    opt.velocityPoints[static_cast<std::size_t>(i)], mu, omega, k, opt.g, pb.depth);
+                out.incidentPotential(i, h) = v.phi;
+                out.incidentVelocity.block(3 * i, h, 3, 1) = v.grad;
+            }
+            continue;
+        }
+        const double cm = std::cos(mu);
+        const double sm = std::sin(mu);
         for (int i = 0; i < nV; ++i) {
             const Eigen::Vector3d& x = opt.velocityPoints[static_cast<std::size_t>(i)];
             const cd p = I * (opt.g / omega) * std::exp(K * std::min(x.z(), 0.0)) *
@@ -780,6 +937,7 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
     const bool hasGap = pb.nGap > 0;
     const cd gapFactor(0.0, -pb.gapEps * K);
     double t = now();
+    const bem::WaveKernel kernel(K, pb.depth); // finite depth: the tables of this frequency
 
     // Normal velocities: radiation (per unit velocity), diffraction σ_D = −∂φ_I/∂n averaged
     // over each panel (φ_I = (i g/ω) e^{Kz} e^{−iK(x cos μ + y sin μ)}), then the scattering
@@ -867,13 +1025,13 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                             const SolverPanel& pj = pb.panels[static_cast<std::size_t>(j)];
                             bem::WaveValues w;
                             if (g == 0 && (q < r0 || q >= blockEnd) &&
-                                bem::waveFarBothWays(pi, pj, K)) {
+                                bem::waveFarBothWays(pi, pj, kernel)) {
                                 if (q < r0)
                                     w = farStore[farIndex(q, r)]; // written by row q
                                 else
-                                    bem::waveFarPair(pi, pj, K, w, farStore[farIndex(r, q)]);
+                                    bem::waveFarPair(pi, pj, kernel, w, farStore[farIndex(r, q)]);
                             } else {
-                                w = bem::waveIntegrals(x, pj, K);
+                                w = bem::waveIntegrals(x, pj, kernel);
                             }
                             sBlk(rr, j) = rs.S(r, j) + w.g;
                             dBlk(rr, j) = rs.D(r, j) + w.dgdn;
@@ -881,7 +1039,7 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                 } else {
                     for (int j = 0; j < n; ++j) {
                         const bem::WaveValues w =
-                            bem::waveIntegrals(x, pb.panels[static_cast<std::size_t>(j)], K);
+                            bem::waveIntegrals(x, pb.panels[static_cast<std::size_t>(j)], kernel);
                         sBlk(rr, j) = rs.S(r, j) + w.g;
                         dBlk(rr, j) = rs.D(r, j) + w.dgdn;
                     }
@@ -981,8 +1139,9 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
         for (int i = 0; i < nP; ++i)
             errors.run([&] {
                 for (int j = 0; j < nH; ++j) {
-                    const auto w = bem::waveIntegrals(fp.x[static_cast<std::size_t>(i)],
-                                                      pb.panels[static_cast<std::size_t>(j)], K);
+                    const auto w =
+                        bem::waveIntegrals(fp.x[static_cast<std::size_t>(i)],
+                                           pb.panels[static_cast<std::size_t>(j)], kernel);
                     sF(i, j) = fp.rs(i, j) + w.g;
                     dF(i, j) = fp.rd(i, j) + w.dgdn;
                 }
@@ -1001,7 +1160,7 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
                         sG(i, d) =
                             fp.rs(i, nH + d) +
                             bem::waveIntegrals(fp.x[static_cast<std::size_t>(i)],
-                                               pb.panels[static_cast<std::size_t>(g0 + d)], K)
+                                               pb.panels[static_cast<std::size_t>(g0 + d)], kernel)
                                 .g;
                 });
             errors.rethrow("field points at ω = " + fmt(omega) + " rad/s");
@@ -1018,7 +1177,7 @@ void solveFrequency(const Problem& pb, const RankineStore& rs, const FieldPoints
         out.diffractedElevation.resize(0, nHd);
         out.scattering.fieldPotential.resize(0, static_cast<Eigen::Index>(sc.waves.size()));
     }
-    velocityPoints(pb, opt, omega, phi.leftCols(m0), sigma.leftCols(m0), out);
+    velocityPoints(pb, opt, omega, kernel, phi.leftCols(m0), sigma.leftCols(m0), out);
     if (!out.scattering.potential.allFinite())
         throw NumericalError("scattering at ω_e = " + fmt(omega) + " rad/s holds NaN or Inf");
     if (!out.addedMass.allFinite() || !out.damping.allFinite() || !out.diffraction.allFinite())
@@ -1069,6 +1228,10 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
                   fmt(options.rho) + " kg/m³", "> 0", "use e.g. 1025");
     DAVIT_REQUIRE(std::isfinite(options.g) && options.g > 0, "gravity must be positive",
                   fmt(options.g) + " m/s²", "> 0", "use e.g. 9.80665");
+    DAVIT_REQUIRE(!std::isnan(options.depth) && options.depth > 0, "water depth must be positive",
+                  fmt(options.depth) + " m", "> 0 m, or infinite (deep water)",
+                  "give the depth of the sea floor below the calm waterline, or none for deep "
+                  "water");
     DAVIT_REQUIRE(std::isfinite(options.gapDamping) && options.gapDamping >= 0.0 &&
                       options.gapDamping <= 1.0,
                   "gap damping ε out of range", fmt(options.gapDamping), "0 <= ε <= 1",
@@ -1084,6 +1247,7 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
     db.headings = options.headings;
     db.rho = options.rho;
     db.g = options.g;
+    db.depth = options.depth;
     db.lids = options.useLids;
     std::vector<std::string>& warnings = db.checks.warnings;
 
@@ -1143,7 +1307,10 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
         double size = 0.0;
         for (int p = 0; p < pb.nHull; ++p)
             size = std::max(size, std::sqrt(pb.panels[static_cast<std::size_t>(p)].geometry.area));
-        const double lambda = 2.0 * kPi * options.g / (omegas.back() * omegas.back());
+        const double wTop = omegas.back();
+        const double lambda =
+            pb.finiteDepth() ? 2.0 * kPi / propagatingWaveNumber(wTop * wTop / options.g, pb.depth)
+                             : 2.0 * kPi * options.g / (wTop * wTop);
         if (size > lambda / 6.0)
             warnings.push_back("largest panel " + fmt(size) +
                                " m exceeds a sixth of the "
@@ -1151,6 +1318,15 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
                                fmt(lambda) + " m (ω = " + fmt(omegas.back()) +
                                " rad/s): refine the mesh or lower the "
                                "highest frequency");
+    }
+    if (pb.finiteDepth()) {
+        const double kh = omegas.back() * omegas.back() / options.g * pb.depth;
+        if (kh > bem::kMaxTabulatedKh)
+            warnings.push_back("depth " + fmt(pb.depth) + " m: at ω > " +
+                               fmt(std::sqrt(bem::kMaxTabulatedKh * options.g / pb.depth)) +
+                               " rad/s (Kh > 200, wavelength < h/30) the deep-water Green "
+                               "function is used (the sea floor no longer matters there unless "
+                               "the body nearly touches it)");
     }
     db.fieldPoints = options.fieldPoints;
     for (std::size_t i = 0; i < options.fieldPoints.size(); ++i) {
@@ -1171,6 +1347,10 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
                       "velocity point " + std::to_string(i + 1) +
                           " lies above the calm free surface",
                       "z = " + fmt(x.z()) + " m", "z <= 0", "give points in the water");
+        DAVIT_REQUIRE(x.z() >= -options.depth - 1e-9 * (1.0 + options.depth),
+                      "velocity point " + std::to_string(i + 1) + " lies below the sea floor",
+                      "z = " + fmt(x.z()) + " m", "z >= " + fmt(-options.depth) + " m",
+                      "give points in the water");
         for (const auto& ph : placed)
             if (bem::insideHull(ph.wetHull, Eigen::Vector3d(x.x(), x.y(), std::min(x.z(), 0.0))))
                 warnings.push_back("velocity point " + std::to_string(i + 1) +
