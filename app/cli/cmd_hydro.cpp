@@ -33,11 +33,12 @@ namespace {
 const char* kUsage =
     "Usage: davit-cli hydro MESH [BODY OPTIONS] [MESH [BODY OPTIONS] ...] --omega LIST|a:b:n\n"
     "                        [--headings DEGLIST] [--no-lid] [--no-symmetry] [--no-limits]\n"
-    "                        [--rho R] [--g G] [--gap-damping EPS [--gap-width W]\n"
+    "                        [--rho R] [--g G] [--depth H] [--gap-damping EPS [--gap-width W]\n"
     "                        [--gap-panel-size H]] --out DIR [--quiet]\n"
     "\n"
-    "Radiation and diffraction of one or more floating bodies at zero speed in deep water\n"
-    "(panel method, e^{i omega t}, conventions of docs/conventions). Several bodies are solved\n"
+    "Radiation and diffraction of one or more floating bodies at zero speed in deep water or\n"
+    "over a flat sea floor (--depth; panel method, e^{i omega t}, conventions of\n"
+    "docs/conventions). Several bodies are solved\n"
     "together with full interaction; modes i, j = 1..6N (body 1: 1-6, body 2: 7-12, ...), each\n"
     "body's modes about its own reference point, along the study axes.\n"
     "\n"
@@ -65,6 +66,9 @@ const char* kUsage =
     "  --no-symmetry        do not exploit mirror symmetry\n"
     "  --no-limits          do not compute A(0) and A(inf)\n"
     "  --rho R --g G        water density (kg/m^3, default 1025) and gravity (m/s^2, 9.80665)\n"
+    "  --depth H            water depth (m): sea floor at z = -H below the calm waterline\n"
+    "                       (finite-depth Green function and dispersion k tanh kH = omega^2/g);\n"
+    "                       default: deep water. No panel may reach below the floor\n"
     "  --gap-damping EPS    damping lid on the free surface between the hulls (two or more\n"
     "                       bodies): there dphi/dz = K(1 - i EPS) phi, which dissipates the\n"
     "                       unrealistic gap resonance of potential flow; 0 = off (default),\n"
@@ -331,6 +335,12 @@ int runHydro(cli::Args& args)
     options.computeLimits = !args.flag("--no-limits");
     options.rho = positive("--rho", args.number("--rho").value_or(kRhoDefault));
     options.g = positive("--g", args.number("--g").value_or(kGravityDefault));
+    if (const auto h = args.number("--depth")) {
+        DAVIT_REQUIRE(std::isfinite(*h) && *h > 0 && *h <= 1e4, "--depth is out of range",
+                      std::to_string(*h) + " m", "0 < H <= 10000 m",
+                      "give the water depth in metres, or leave --depth out for deep water");
+        options.depth = *h;
+    }
     options.gapDamping = args.number("--gap-damping").value_or(0.0);
     DAVIT_REQUIRE(std::isfinite(options.gapDamping) && options.gapDamping >= 0 &&
                       options.gapDamping <= 1,

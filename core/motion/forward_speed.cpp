@@ -2,6 +2,7 @@
 
 #include "base/error.h"
 #include "base/units.h"
+#include "motion/coefficients.h"
 
 #include <algorithm>
 #include <cmath>
@@ -116,7 +117,7 @@ std::size_t ScatteringPlan::nWaves() const
 
 ScatteringPlan planScattering(const std::vector<double>& grid, const std::vector<double>& headings,
                               const std::vector<double>& waveOmegas, double maxSpeed, double g,
-                              double coverage)
+                              double coverage, double depth)
 {
     DAVIT_REQUIRE(std::isfinite(coverage) && coverage >= 0.0,
                   "the scattering plan needs a coverage >= 0 rad/s", std::to_string(coverage));
@@ -149,7 +150,7 @@ ScatteringPlan planScattering(const std::vector<double>& grid, const std::vector
     };
     for (double mu : headings)
         for (double w0 : waveOmegas) {
-            const double k0 = w0 * w0 / g;
+            const double k0 = waveNumber(w0, g, depth);
             const double e0 = w0, e1 = w0 - k0 * maxSpeed * std::cos(mu);
             const double lo = std::min(e0, e1), hi = std::max(e0, e1);
             if (hi >= 0.0)

@@ -59,6 +59,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -94,7 +95,9 @@ Eigen::VectorXcd scatteringForce(const Eigen::VectorXcd& potential, double omega
 /// included; |ω_e| above the grid's top uses the top row). ω_e < 0 asks for the opposite
 /// direction (oppositeDirection). `coverage` (rad/s) widens every wave's range by that much
 /// on both sides, so that a study whose grid is a coarser subset of `grid` (steps up to
-/// `coverage`) finds its bracketing rows too (the database build). Deep water.
+/// `coverage`) finds its bracketing rows too (the database build). The wave number of each
+/// wave frequency is that of water depth `depth` (m; +∞ deep water, k = ω²/g; finite: the root
+/// of k tanh kh = ω²/g, waveNumber of coefficients.h).
 struct ScatteringPlan {
     std::vector<double> grid;                     ///< frequencies (rad/s, > 0), ascending
     std::vector<std::vector<IncidentWave>> waves; ///< per grid frequency
@@ -105,7 +108,8 @@ struct ScatteringPlan {
 };
 ScatteringPlan planScattering(const std::vector<double>& grid, const std::vector<double>& headings,
                               const std::vector<double>& waveOmegas, double maxSpeed, double g,
-                              double coverage = 0.0);
+                              double coverage = 0.0,
+                              double depth = std::numeric_limits<double>::infinity());
 
 /// Makes `options` solve the plan's scattering (HydroOptions::scatteringWaves, ...Zero); the
 /// options keep the plan alive.

@@ -6,6 +6,7 @@
 #include "base/version.h"
 #include "hydro/bem/placement.h"
 #include "motion/alongside.h"
+#include "motion/coefficients.h"
 #include "motion/vessel_model.h"
 #include "ops/limits.h"
 #include "store/cache.h"
@@ -181,6 +182,7 @@ HydroOptions StudySetup::hydroOptions(bool withFieldPoint, bool pair) const
     o.headings = study.headings;
     o.rho = study.rho;
     o.g = study.g;
+    o.depth = study.depth;
     o.useLids = study.hydro.lids;
     o.useSymmetry = true;
     o.computeLimits = true;
@@ -251,9 +253,9 @@ StudySetup prepareStudy(const Study& study)
     }
     s.surfacePointBelowP = Eigen::Vector3d(below.x(), below.y(), 0.0);
     s.hydroOmegas = hydroFrequencyGrid(study);
-    s.scattering = std::make_shared<const ScatteringPlan>(
-        planScattering(s.hydroOmegas, study.headings, study.omegas,
-                       *std::max_element(study.speeds.begin(), study.speeds.end()), study.g));
+    s.scattering = std::make_shared<const ScatteringPlan>(planScattering(
+        s.hydroOmegas, study.headings, study.omegas,
+        *std::max_element(study.speeds.begin(), study.speeds.end()), study.g, 0.0, study.depth));
     // Overlap and gap checks of the solver (names both bodies on overlap).
     std::vector<bem::PlacedHull> placed;
     for (const HydroBody& b : s.pairBodies()) {
@@ -303,8 +305,7 @@ HydroDatabase solveConfiguration(const std::string& label, const std::vector<Hyd
     std::vector<HydroFrequencyResult> have;
     std::optional<HydroDatabase> stored;
     // The key also names the motions derived from this solution (with or without a cache).
-    prov.key = store::panelSolutionKey(bodies, options, std::numeric_limits<double>::infinity(),
-                                       solverVersion());
+    prov.key = store::panelSolutionKey(bodies, options, options.depth, solverVersion());
     if (cache) {
         cache->beginHydroRun(prov.key, label);
         stored = cache->loadHydroDatabase(prov.key);
@@ -714,6 +715,9 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
         in.headings = st.headings;
         in.omegas = st.omegas;
         in.g = st.g;
+        if (std::isfinite(st.depth))
+            for (double w : in.omegas)
+                in.wavenumbers.push_back(waveNumber(w, st.g, st.depth));
         in.geometry.shipReference = Eigen::Vector3d::Zero();
         in.geometry.boatReference = r.setup.boatPosition;
         in.geometry.boatYaw = r.setup.boatYaw;
@@ -880,7 +884,7 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     // with steps up to 0.1 rad/s (the default) finds every wave it needs in the stored rows.
     setup.scattering = std::make_shared<const ScatteringPlan>(
         planScattering(setup.hydroOmegas, s.headings, waveOmegas, knotsToMs(ranges.speedMaxKn), s.g,
-                       std::max(0.1, ranges.omegaEStep)));
+                       std::max(0.1, ranges.omegaEStep), s.depth));
     store::Cache cache = store::Cache::open(options.cachePath);
     DatabaseReport rep;
     rep.omegas = setup.hydroOmegas;

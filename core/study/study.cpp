@@ -99,6 +99,9 @@ void Study::validate() const
                   "0 < ρ < 5000 kg/m³", "use 1025 for sea water");
     DAVIT_REQUIRE(g > 0 && g < 100, "gravity out of range", std::to_string(g), "0 < g < 100",
                   "use 9.80665 m/s²");
+    DAVIT_REQUIRE(std::isinf(depth) ? depth > 0 : depth > 0 && depth <= 1e4,
+                  "water depth out of range", std::to_string(depth) + " m", "0 < h <= 10000 m",
+                  "give environment.depth_m in metres, or leave it out for deep water");
     DAVIT_REQUIRE(sea.hs > 0 && sea.hs < 30, "significant wave height out of range",
                   std::to_string(sea.hs) + " m", "0 < Hs < 30 m", "give Hs in metres");
     DAVIT_REQUIRE(sea.tp > 0.5 && sea.tp < 40, "peak period out of range",
@@ -179,6 +182,7 @@ Study studyFromJson(const std::string& text, const fs::path& file)
         const json& e = j.at("environment");
         s.rho = number(e, "rho_kg_m3", s.rho, file, "environment.");
         s.g = number(e, "g_m_s2", s.g, file, "environment.");
+        s.depth = number(e, "depth_m", s.depth, file, "environment.");
     }
     if (j.contains("sea")) {
         const json& e = j.at("sea");
@@ -272,6 +276,8 @@ std::string studyToJson(const Study& s, const fs::path& relativeTo)
                       {"longitudinal_offset_m", s.placement.longitudinalOffset},
                       {"yaw_deg", radToDeg(s.placement.yaw)}};
     j["environment"] = {{"rho_kg_m3", s.rho}, {"g_m_s2", s.g}};
+    if (std::isfinite(s.depth))
+        j["environment"]["depth_m"] = s.depth;
     j["sea"] = {{"name", s.sea.name},   {"spectrum", s.sea.spectrum},
                 {"hs_m", s.sea.hs},     {"tp_s", s.sea.tp},
                 {"gamma", s.sea.gamma}, {"spreading_s", s.sea.spreadingS}};

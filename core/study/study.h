@@ -17,7 +17,8 @@
 //                    "gap_m": 1.5,                 // ship side to boat side at the waterline
 //                    "longitudinal_offset_m": 0.0, // boat reference x minus crane tip x
 //                    "yaw_deg": 0.0 },             // boat heading relative to the ship
-//     "environment": { "rho_kg_m3": 1025.0, "g_m_s2": 9.80665 },
+//     "environment": { "rho_kg_m3": 1025.0, "g_m_s2": 9.80665,
+//                      "depth_m": 30.0 },           // water depth; absent: deep water
 //     "sea": { "name": "upper Sea State 3", "spectrum": "jonswap",  // or "bretschneider"
 //              "hs_m": 1.25, "tp_s": 7.5, "gamma": 3.3,
 //              "spreading_s": 0 },                 // 0: long-crested; s > 0: cos^2s
@@ -30,6 +31,7 @@
 //   }
 
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -72,6 +74,9 @@ struct Study {
     Placement placement;
     double rho = 1025.0;
     double g = 9.80665;
+    /// Water depth h (m, sea floor at z = −h below the calm waterline); +∞ = deep water (the
+    /// file's environment.depth_m absent).
+    double depth = std::numeric_limits<double>::infinity();
     SeaStateSpec sea;
     std::vector<double> speeds;   ///< m/s
     std::vector<double> headings; ///< rad, relative sea direction μ (conventions.md)

@@ -22,6 +22,42 @@ RankineValues rankineIntegrals(const Eigen::Vector3d& x, const SolverPanel& pane
     return {r.source, r.dipole};
 }
 
+StripImages::StripImages(double depth) : images(highFrequencyStripImages(depth)) {}
+
+RankineValues stripImageIntegrals(const Eigen::Vector3d& x, const SolverPanel& panel,
+                                  const StripImages& images)
+{
+    // Images farther than kStripPointFactor panel radii from the centroid take the one-point
+    // rule A/d, A n·d/d³ (d = p − c): its error is the quadrupole term, < (radius/d)²/2 of the
+    // image's own value, i.e. < 2e-3 of a term that is itself ~ (draft/2h)² of the sum or less;
+    // the others the panel integrals of rankineIntegrals (exact near, multipole beyond 5 radii).
+    constexpr double kStripPointFactor = 16.0;
+    const Eigen::Vector3d& c = panel.geometry.centroid;
+    const Eigen::Vector3d& n = panel.geometry.normal;
+    const double area = panel.geometry.area;
+    const double near2 = kStripPointFactor * kStripPointFactor * panel.geometry.radius *
+                         panel.geometry.radius;
+    RankineValues sum;
+    double pointSource = 0.0, pointDipole = 0.0;
+    for (const StripImage& im : images.images) {
+        const Eigen::Vector3d p(x.x(), x.y(), im.zSign * x.z() + im.zShift);
+        const Eigen::Vector3d d = p - c;
+        const double d2 = d.squaredNorm();
+        if (d2 > near2) {
+            const double inv = 1.0 / std::sqrt(d2);
+            pointSource += im.weight * inv;
+            pointDipole += im.weight * n.dot(d) * inv * inv * inv;
+        } else {
+            const RankineValues r = rankineIntegrals(p, panel);
+            sum.source += im.weight * r.source;
+            sum.dipole += im.weight * r.dipole;
+        }
+    }
+    sum.source += area * pointSource;
+    sum.dipole += area * pointDipole;
+    return sum;
+}
+
 namespace {
 
 /// The singular (polar) rule is needed only where the image point x' lies ON the panel: lid
@@ -82,7 +118,9 @@ WaveKernel::WaveKernel(double K, double depth) : m_K(K), m_h(depth), m_kOsc(K)
         return;
     if (K * depth <= kMaxTabulatedKh) {
         m_table = std::make_unique<const FiniteDepthGreen>(K, depth);
-        m_kOsc = m_table->k0();
+        // W varies on the scale of the wave (1/k0) and of the depth (its images beyond the
+        // floor's own lie at least h away): the one-point rules see the larger of the two.
+        m_kOsc = std::max(m_table->k0(), 1.0 / depth);
     } else {
         m_kOsc = propagatingWaveNumber(K, depth); // = K to round-off (tanh 200 = 1)
     }

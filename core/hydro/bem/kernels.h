@@ -1,7 +1,7 @@
 #pragma once
 // The solver's view of the panel influence kernels of core/hydro/green: one call per
 // (field point, panel) pair. Only this file and kernels.cpp know the green/ panel API (the
-// solver uses the dispersion relation and the strip images of green/ directly).
+// solver uses the dispersion relation of green/ directly).
 //
 //   source  = ∫_panel 1/|x-ξ| dS,  dipole = ∫_panel ∂/∂n_ξ (1/|x-ξ|) dS (principal value 0 on
 //   the panel itself), n = panel normal (out of the body).
@@ -21,6 +21,7 @@
 //                      for bodies within a few percent of h of the floor at wavelengths below
 //                      h/30 (docs/validation.md, "Finite depth in the solver").
 
+#include "hydro/green/strip_images.h"
 #include "mesh/panel_mesh.h"
 
 #include <Eigen/Core>
@@ -29,6 +30,7 @@
 #include <complex>
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace davit {
 class FiniteDepthGreen; // green/finite_depth_green.h
@@ -84,7 +86,8 @@ public:
     /// Finite depth through the tables (false: deep water, or the deep function above Kh 200).
     bool tabulated() const { return m_table != nullptr; }
     const FiniteDepthGreen* table() const { return m_table.get(); }
-    /// Wave number of the oscillation that limits the one-point rules: K (deep), k0 (finite).
+    /// Wave number that limits the one-point rules [1/m]: K (deep), max(k0, 1/h) (finite depth:
+    /// W varies on the scales of the wave and of the depth; FiniteDepthGreen::panel likewise).
     double oscillation() const { return m_kOsc; }
 
 private:
@@ -93,6 +96,16 @@ private:
 };
 
 RankineValues rankineIntegrals(const Eigen::Vector3d& x, const SolverPanel& panel);
+/// Σ_k w_k × rankineIntegrals(p_k, panel) over the high-frequency strip images of depth h
+/// (green/strip_images.h, without the n = 0 pair), p_k = (x, y, zSign_k·z + zShift_k): the
+/// finite-depth part of the ω -> ∞ Green function G∞ − (1/r − 1/r₁). The images are built once
+/// per depth (StripImages) and read by any number of threads.
+struct StripImages {
+    explicit StripImages(double depth);
+    std::vector<StripImage> images;
+};
+RankineValues stripImageIntegrals(const Eigen::Vector3d& x, const SolverPanel& panel,
+                                  const StripImages& images);
 /// deepWavePanel with the solver's options; its one-point (centroid) rule for far panels is
 /// evaluated here directly (same arithmetic, same result to the last bit).
 WaveValues waveIntegrals(const Eigen::Vector3d& x, const SolverPanel& panel, double K);

@@ -26,7 +26,6 @@
 #include "hydro/bem/symmetry.h"
 #include "hydro/bem/workspace.h"
 #include "hydro/green/dispersion.h"
-#include "hydro/green/strip_images.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -515,10 +514,10 @@ void assembleRankine(const Problem& pb, bool limits, const Eigen::MatrixXd& zero
     // the channel function's regular part W0 (kernel0), the ω -> ∞ one the strip images.
     const bool fd = pb.finiteDepth();
     std::unique_ptr<const bem::WaveKernel> kernel0;
-    std::vector<StripImage> images;
+    std::unique_ptr<const bem::StripImages> images;
     if (fd && limits) {
         kernel0 = std::make_unique<const bem::WaveKernel>(0.0, pb.depth);
-        images = highFrequencyStripImages(pb.depth);
+        images = std::make_unique<const bem::StripImages>(pb.depth);
     }
     for (int r0 = 0; r0 < nR; r0 += kBlockRows) {
         fb.checkCancelled();
@@ -557,12 +556,9 @@ void assembleRankine(const Problem& pb, bool limits, const Eigen::MatrixXd& zero
                             const bem::WaveValues w = bem::waveIntegrals(x, pj, *kernel0);
                             s0(rr, j) += w.g.real();
                             d0[static_cast<std::size_t>(j)] += w.dgdn.real();
-                            for (const StripImage& im : images) {
-                                const Eigen::Vector3d p(x.x(), x.y(), im.zSign * x.z() + im.zShift);
-                                const bem::RankineValues c = bem::rankineIntegrals(p, pj);
-                                sInf(rr, j) += im.weight * c.source;
-                                dInf[static_cast<std::size_t>(j)] += im.weight * c.dipole;
-                            }
+                            const bem::RankineValues c = bem::stripImageIntegrals(x, pj, *images);
+                            sInf(rr, j) += c.source;
+                            dInf[static_cast<std::size_t>(j)] += c.dipole;
                         }
                     }
                 }

@@ -367,7 +367,11 @@ WavePanelIntegrals FiniteDepthGreen::panel(const Eigen::Vector3d& x, const Eigen
         // round-off (as in deepWavePanel); W is defined for −h <= z <= 0 only.
         p[k].z() = std::clamp(p[k].z(), -m_h, 0.0);
     }
-    const double kOsc = m_K > 0.0 ? m_k0 : 0.0;
+    // The rules' wave number: W varies on the scale of the wave (1/k0) and on that of the
+    // depth (its singularities other than the free-surface image's lie >= h away); with
+    // max(k0, 1/h) a panel larger than h/4 never takes the one-point rule, nor one larger than
+    // h the 2 x 2 rule (centroid error <= 1e-3 of W at radius h/4, measured).
+    const double kOsc = std::max(m_K > 0.0 ? m_k0 : 0.0, 1.0 / m_h);
     return green::integrateWavePanel(x, p, n, g, kOsc, opt,
                                      [&](const Eigen::Vector3d& xi) { return evaluate(x, xi); });
 }

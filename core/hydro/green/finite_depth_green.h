@@ -91,7 +91,8 @@ public:
     /// Panel integrals ∫_S W dS(ξ), ∫_S ∂W/∂n_ξ dS, ∫_S ∇_x W dS over the flat panel (corners
     /// projected on the mean plane of g, counter-clockwise about g.normal), by the rules of
     /// WavePanelOptions (deep_green.h; the singular polar rule about the foot of the free-
-    /// surface image of x, for lid panels on z = 0 including the self panel). Panels touching
+    /// surface image of x, for lid panels on z = 0 including the self panel), with the wave
+    /// number max(k0, 1/h) in the place of K (W varies on the depth scale too). Panels touching
     /// the floor need nothing special: W is regular there. Corners are clamped into
     /// −h <= z <= 0 after the projection (a warped panel's flat version may poke out by
     /// round-off); a corner farther out is an InputError (see evaluate).

@@ -9,12 +9,15 @@
 // n = 0 being 1/r − 1/r₁ (the deep-water limit) and n = 1's second term the floor image +1/r₂.
 // Each bracket is a difference of two sources 2|ζ| apart and falls like n⁻²; the alternating
 // sum converges, and is summed here to |n| <= kStripImageTerms with the Euler (binomial) taper
-// of the last kStripImageTaper terms (the mean of successive partial sums, repeated), which
-// for the smooth alternating terms of this series gives ~1e-7 of G∞ (measured against the
-// eigenfunction series G∞ = (4/h) Σ_{m>=1} sin(μ_m z) sin(μ_m ζ) K0(μ_m R), μ_m = (m − ½)π/h,
-// in tests/unit/green/test_strip_images.cpp). Every term is the Rankine kernel 1/|p − ξ| at a
+// of the last kStripImageTaper terms (the mean of successive partial sums, repeated). Measured
+// against the eigenfunction series G∞ = (4/h) Σ_{m>=1} sin(μ_m z) sin(μ_m ζ) K0(μ_m R),
+// μ_m = (m − ½)π/h, over 0.02 <= R/h <= 6 and the whole depth
+// (tests/unit/green/test_strip_images.cpp): worst 3.2e-9/h absolute (10 terms with a taper of
+// 6 gave 2.9e-6/h, 20 and 12 give 3.4e-11/h). Every term is the Rankine kernel 1/|p − ξ| at a
 // point p = (x, y, zSign·z + zShift), so its panel integrals are rankinePanel(p, ...) (source
-// and dipole: ∂/∂n_ξ 1/|p − ξ| is the dipole integral at p).
+// and dipole: ∂/∂n_ξ 1/|p − ξ| is the dipole integral at p). Every image point other than
+// the floor image (n = 1, second term) lies at least 2h − T below the panels of a body of
+// draft T, most of them many panel sizes away (bem/kernels.h stripImageIntegrals).
 
 #include <Eigen/Core>
 
@@ -22,8 +25,8 @@
 
 namespace davit {
 
-inline constexpr int kStripImageTerms = 10;
-inline constexpr int kStripImageTaper = 6;
+inline constexpr int kStripImageTerms = 16;
+inline constexpr int kStripImageTaper = 10;
 
 struct StripImage {
     double weight; ///< sign times taper weight

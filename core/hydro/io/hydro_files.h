@@ -7,7 +7,8 @@
 // davit_wamit_README.txt:
 //  - time factor e^{iωt}: a real quantity is Re{X e^{iωt}}; phases are leads, in degrees;
 //  - phases relative to the incident wave crest at the study origin; incident wave
-//    η = Re{A e^{i(ωt − k(x cos μ + y sin μ))}}, k = ω²/g (deep water);
+//    η = Re{A e^{i(ωt − k(x cos μ + y sin μ))}}, k = ω²/g (deep water) or k tanh kh = ω²/g at
+//    the depth h of the run (run.json depth_m, the CSV header line "depth = ...");
 //  - heading μ = direction in which the waves travel, from +x counter-clockwise seen from above
 //    (0° following, 90° travelling to port, 180° head seas);
 //  - modes i = 1..6N: body b (1-based) has modes 6(b−1)+1..6(b−1)+6 = surge, sway, heave, roll,

@@ -97,8 +97,12 @@ std::string csvHeader(const HydroDatabase& db, const std::string& kind, const st
          "are leads,");
     line("relative to the incident wave crest at the study origin; incident wave eta = "
          "Re{A e^{i(omega t - k(x cos mu + y sin mu))}},");
-    line("k = omega^2/g (deep water). Heading mu = direction the waves travel, from +x "
-         "counter-clockwise seen from above:");
+    line(std::isinf(db.depth)
+             ? std::string("k = omega^2/g (deep water). Heading mu = direction the waves "
+                           "travel, from +x counter-clockwise seen from above:")
+             : "k tanh(k h) = omega^2/g (water depth h = " + num(db.depth) +
+                   " m). Heading mu = direction the waves travel, from +x counter-clockwise "
+                   "seen from above:");
     line("0 deg following seas, 90 deg travelling to port (from starboard), 180 deg head seas.");
     line("Axes: x forward, y to port, z up. Modes i = 1..6N: body b has 6(b-1)+1..6(b-1)+6 = "
          "surge, sway, heave, roll, pitch, yaw");
@@ -337,7 +341,8 @@ std::string wamitReadme(const HydroDatabase& db, const std::string& base, bool w
     s += "Conventions. Time factor e^{+i omega t} in Davit AND in WAMIT: the complex values are\n"
          "written as Davit computes them, without conjugation. The incident wave is\n"
          "eta = Re{A e^{i(omega t - k x cos(beta) - k y sin(beta))}} in both (WAMIT's incident\n"
-         "potential (i g A/omega) e^{kz} e^{-ik(x cos beta + y sin beta)}), so phases are leads\n"
+         "potential (i g A/omega) e^{kz} e^{-ik(x cos beta + y sin beta)}, at finite depth h\n"
+         "with cosh k(z+h)/cosh kh for e^{kz} and k tanh kh = omega^2/g), so phases are leads\n"
          "relative to the incident wave crest at the global (study) origin, in both. BETA = the\n"
          "direction in which the waves travel, from +x counter-clockwise (0 deg following,\n"
          "90 deg travelling to +y = port, 180 deg head seas) = WAMIT's beta = Davit's mu.\n"
