@@ -244,6 +244,39 @@ private slots:
         QVERIFY(std::abs(b22[1] - b22[0]) > 1e-6 * std::abs(b22[0]));
     }
 
+    void finiteDepth()
+    {
+        // --depth: the run, its files and run.json carry the depth; the excitation of the files
+        // satisfies the finite-depth energy identity B33 = k|X3|²/(4ρ g c_g) (k tanh kh =
+        // ω²/g, c_g = (ω/2k)(1 + 2kh/sinh 2kh)) within 2 % on this 200-panel mesh (the same
+        // identity the unit tests check to 1.5 % on their own meshes).
+        const fs::path dir = outDir("depth");
+        const Run r =
+            runCli({"hydro", "hemisphere:radius=2", "--panels", "200", "--omega", "0.6,1.2",
+                    "--headings", "0", "--depth", "6", "--out", q(dir), "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const HydroDatabase db = readHydroCsv(dir);
+        requireComplete(db, 2, 6, 1);
+        QCOMPARE(db.depth, 6.0);
+        compareCsvAndWamit(dir, db);
+        for (const auto& f : db.frequencies) {
+            const double w = f.omega, h = 6.0, g = db.g;
+            double k = w * w / g; // Newton on k tanh kh = ω²/g
+            for (int i = 0; i < 60; ++i)
+                k -= (k * std::tanh(k * h) - w * w / g) /
+                     (std::tanh(k * h) + k * h / std::pow(std::cosh(k * h), 2));
+            const double cg = w / (2 * k) * (1 + 2 * k * h / std::sinh(2 * k * h));
+            const double b33 = k * std::norm(f.excitation()(2, 0)) / (4 * db.rho * g * cg);
+            QVERIFY2(close(f.damping(2, 2), b33, 0.02),
+                     qPrintable(QString::number(f.damping(2, 2) / b33)));
+        }
+        QFile jf(q(dir / "run.json"));
+        QVERIFY(jf.open(QIODevice::ReadOnly));
+        const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
+        QCOMPARE(j["depth_m"].toDouble(), 6.0);
+        fs::remove_all(dir);
+    }
+
     void badInputExitsOneWithOneLine()
     {
         const fs::path dir = outDir("bad");
@@ -258,6 +291,8 @@ private slots:
              q(dir)}, // overlapping bodies
             {"hydro", "hemisphere", "--omega", "1", "--gap-damping", "2", "--out", q(dir)},
             {"hydro", "hemisphere", "--omega", "1", "--gap-damping", "-0.1", "--out", q(dir)},
+            {"hydro", "hemisphere", "--omega", "1", "--depth", "4", "--out", q(dir)}, // keel -5 m
+            {"hydro", "hemisphere", "--omega", "1", "--depth", "0", "--out", q(dir)},
         };
         for (const auto& args : cases) {
             const Run r = runCli(args);

@@ -67,16 +67,18 @@ MotionBody body(const Floating& f, double zG, double rxx, double ryy, double rzz
 
 HydroDatabase solveWithPlan(const std::vector<HydroBody>& bodies, const std::vector<double>& grid,
                             const std::vector<double>& headings,
-                            const std::vector<double>& waveOmegas, double maxSpeed)
+                            const std::vector<double>& waveOmegas, double maxSpeed,
+                            double depth = std::numeric_limits<double>::infinity())
 {
     HydroOptions o;
     o.omegas = grid;
     o.headings = headings;
     o.rho = kRho;
     o.g = kG;
+    o.depth = depth;
     o.computeLimits = true;
     useScatteringPlan(o, std::make_shared<const ScatteringPlan>(
-                             planScattering(grid, headings, waveOmegas, maxSpeed, kG)));
+                             planScattering(grid, headings, waveOmegas, maxSpeed, kG, 0.0, depth)));
     NullFeedback fb;
     HydroDatabase db = solveHydro(bodies, o, fb);
     for (const HydroFrequencyResult& r : db.frequencies)
@@ -97,7 +99,7 @@ std::vector<double> range(double a, double b, double step)
 void checkLongWaves(const char* name, const MotionSystem& sys, int b, double omega,
                     const std::vector<int>& headings, double tol)
 {
-    const double k = omega * omega / kG;
+    const double k = waveNumber(omega, kG, sys.hydro->depth); // ω²/g in deep water
     for (double kn : {0.0, 10.0, 20.0})
         for (int h : headings) {
             const MotionSolution s = solveMotions(sys, knotsToMs(kn), h, omega);
@@ -223,6 +225,55 @@ private slots:
                       "earlier diffraction speed term",
                       kn, std::abs(solveMotions(sys, u, 0, 0.1).xi(4)) / k, std::abs(xi(4)) / k);
             }
+        }
+    }
+
+    void longWaveLimitsAtFiniteDepth()
+    {
+        // The box above in 30 m of water (5 drafts) at ω = 0.05 rad/s: k = 2.93e-3 rad/m
+        // (k tanh 30k = ω²/g; kh = 0.088, a shallow-water wave), 11.5 times the deep-water
+        // 2.55e-4, so that kL = 0.29 (the deep-water test above has kL = 0.1; at ω = 0.1 here kL
+        // would be 0.58 and the box no longer short against the wave: |ξ3| 0.989 at rest). The
+        // encounter frequencies of the plan (forward_speed.h) follow the finite-depth k: ω_e =
+        // ω − kU cos μ spans 0.020 … 0.080 rad/s at 20 kn (0.047 … 0.053 with the deep-water k).
+        // Heave -> 1 at 0, 10, 20 kn and pitch -> k|cos μ| at rest, within the 2 % of the
+        // deep-water test. Pitch at speed is printed, not checked: it keeps a remainder of the
+        // kind the deep-water test describes (the hull heaving with the surface meets a relative
+        // vertical velocity at its keel, ω kT A in deep water but ω (T/h) A in shallow water,
+        // whose speed term is a pitch moment), which at finite depth does not vanish with ω
+        // (k ∝ ω): measured 1.8–1.9 % (10 kn) and 3.8–4.3 % (20 kn) in head seas at ω = 0.07
+        // and 0.05, 5.7–6.3 % at 20 kn bow quartering, opposite in sign in following seas
+        // (docs/validation.md, "Finite depth in the solver").
+        const double h = 30.0, T = 6.0; // T: the box's draft
+        std::vector<double> grid;
+        for (int i = 0; i <= 21; ++i)
+            grid.push_back(0.015 + 0.005 * i); // 0.015 … 0.12
+        const std::vector<double> headings = {kPi, degToRad(135.0), 0.0, degToRad(45.0)};
+        const Floating f = floating(makeBox(100.0, 20.0, T, 3.0, 500));
+        const HydroDatabase db = solveWithPlan({HydroBody{"box", f.bem, {}, 0.0}}, grid, headings,
+                                               {0.05, 0.07}, knotsToMs(20.0), h);
+        QCOMPARE(db.depth, h);
+        MotionSystem sys;
+        sys.hydro = &db;
+        sys.bodies = {body(f, 0.0, 6.0, 25.0, 25.0)};
+        for (double w : {0.05, 0.07}) {
+            const double k = waveNumber(w, kG, h);
+            QVERIFY(std::abs(k * std::tanh(k * h) / (w * w / kG) - 1.0) < 1e-13);
+            for (double kn : {0.0, 10.0, 20.0})
+                for (int hd = 0; hd < 4; ++hd) {
+                    const double u = knotsToMs(kn), mu = headings[static_cast<std::size_t>(hd)];
+                    const MotionSolution s = solveMotions(sys, u, hd, w);
+                    QVERIFY(s.encounterScattering && !s.extrapolated);
+                    QVERIFY(std::abs(s.omegaE - (w - k * u * std::cos(mu))) < 1e-12);
+                    const double heave = std::abs(s.xi(2));
+                    const double pitch = std::abs(s.xi(4)) / (k * std::abs(std::cos(mu)));
+                    qInfo("h 30 m, ω %.2f, %2.0f kn μ %3.0f° (ω_e %.4f): |ξ3| %.4f, "
+                          "|ξ5|/(k cos μ) − 1 = %+.4f",
+                          w, kn, radToDeg(mu), s.omegaE, heave, pitch - 1.0);
+                    QVERIFY2(std::abs(heave - 1.0) < 0.02, "heave");
+                    if (kn == 0.0)
+                        QVERIFY2(std::abs(pitch - 1.0) < 0.02, "pitch at rest");
+                }
         }
     }
 

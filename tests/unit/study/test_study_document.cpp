@@ -98,6 +98,11 @@ private slots:
         QTest::newRow("gap damping")
             << QString::fromStdString(minimal(R"(,"hydro":{"gap_damping":1.5})"))
             << "hydro.gap_damping";
+        QTest::newRow("depth zero")
+            << QString::fromStdString(minimal(R"(,"environment":{"depth_m":0})")) << "water depth";
+        QTest::newRow("depth text")
+            << QString::fromStdString(minimal(R"(,"environment":{"depth_m":"shallow"})"))
+            << "environment.depth_m";
         QTest::newRow("statistic")
             << QString::fromStdString(minimal(R"(,"statistic":"max")")) << "statistic";
     }
@@ -127,6 +132,23 @@ private slots:
         QCOMPARE(setup.hydroOptions(true, true).gapDamping, 0.05);
         QCOMPARE(setup.hydroOptions(true).gapDamping, 0.0);
         QCOMPARE(setup.hydroOptions(false).gapDamping, 0.0);
+    }
+    void depthReachesTheSolverAndTheKeys()
+    {
+        // environment.depth_m: absent = deep water (not written back), given = the depth of
+        // every panel-method run and of the scattering plan; results at two depths never share
+        // a cache key.
+        Study s = readStudy(fs::path(DAVIT_RESOURCES) / "demo" / "demo.davit");
+        QVERIFY(std::isinf(s.depth));
+        QVERIFY(studyToJson(s).find("depth_m") == std::string::npos);
+        s.depth = 25.0;
+        const fs::path out = tempDir() / "shallow.davit";
+        writeStudy(s, out);
+        const Study t = readStudy(out);
+        QCOMPARE(t.depth, 25.0);
+        const StudySetup setup = prepareStudy(t);
+        for (bool pair : {false, true})
+            QCOMPARE(setup.hydroOptions(true, pair).depth, 25.0);
     }
     void missingFileIsAFileError()
     {
