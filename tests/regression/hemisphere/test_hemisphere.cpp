@@ -213,6 +213,76 @@ private slots:
         QVERIFY(std::abs(a11i - 0.27388) < 0.01 * 0.27388);
     }
 
+    void finiteDepthAgreesWithWamitAtItsDepth()
+    {
+        // WAMIT's own depth, h = 50 m = 10 a, over the long-wave rows where depth matters
+        // (T = 7 … 40 s: ka = 0.41 … 0.036, kh = 4.1 … 0.36; there the deep-water solve needs
+        // the 2 % allowance above and misses heave B by up to 12 % at T = 40 s): surge and
+        // heave A, B and |X3| within 1 % (B of max(B, the curve's largest B in the window)),
+        // the surge ω -> 0 limit (a true limit at finite depth; WAMIT's heave "ω = 0" value is a
+        // regularisation of the −ln ω divergence with WAMIT's own constant, not compared) and
+        // the ω -> ∞ limits within 1 %. B33n tends to 3πa/8h = 0.1178 as kh -> 0
+        // (B33 -> ρω(πa²)²/4h, hydro/bem/solver.h), which WAMIT's last rows approach (0.1242 at
+        // kh = 0.36).
+        const auto t = test::readCsv(DAVIT_TEST_DATA "/hydro/wamit_hemisphere_a5_h50.csv");
+        const int cT = t.column("T_s"), cK = t.column("k_per_m");
+        const double h = 50.0;
+        HydroOptions opt;
+        opt.depth = h;
+        opt.headings = {0.0};
+        std::vector<const std::vector<double>*> rows;
+        for (const auto& row : t.rows) {
+            const double T = row[static_cast<std::size_t>(cT)];
+            for (double want : {7.0, 8.0, 9.0, 10.0, 12.0, 14.0, 17.0, 20.0, 25.0, 30.0, 40.0})
+                if (std::abs(T - want) < 1e-9) {
+                    rows.push_back(&row);
+                    opt.omegas.push_back(2 * kPi / T);
+                }
+        }
+        QCOMPARE(rows.size(), std::size_t(11));
+        NullFeedback fb;
+        const HydroDatabase db = solveHydro({hemisphereBody(true)}, opt, fb);
+        const double m0 = db.rho * 2.0 / 3.0 * kPi * std::pow(kA, 3);
+        const double f0 = db.rho * db.g * kPi * kA * kA;
+        double bMax1 = 0, bMax3 = 0;
+        for (const auto* row : rows) {
+            bMax1 = std::max(bMax1, (*row)[static_cast<std::size_t>(t.column("B11n"))]);
+            bMax3 = std::max(bMax3, (*row)[static_cast<std::size_t>(t.column("B33n"))]);
+        }
+        double worst = 0;
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            const auto& row = *rows[rows.size() - 1 - i]; // ascending ω = descending T
+            const auto& f = db.frequencies[i];
+            QVERIFY2(f.ok, f.failure.c_str());
+            // The wave number of the file is that of the dispersion relation at 50 m.
+            const double k = row[static_cast<std::size_t>(cK)];
+            QVERIFY(std::abs(k * std::tanh(k * h) / (f.omega * f.omega / db.g) - 1.0) < 1e-5);
+            auto col = [&](const char* c) { return row[static_cast<std::size_t>(t.column(c))]; };
+            const double a1 = f.addedMass(0, 0) / m0, b1 = f.damping(0, 0) / (m0 * f.omega);
+            const double a3 = f.addedMass(2, 2) / m0, b3 = f.damping(2, 2) / (m0 * f.omega);
+            const double x3 = std::abs(f.excitation()(2, 0)) / f0;
+            const double e = std::max({std::abs(a1 / col("A11n") - 1.0),
+                                       std::abs(b1 - col("B11n")) / std::max(col("B11n"), bMax1),
+                                       std::abs(a3 / col("A33n") - 1.0),
+                                       std::abs(b3 - col("B33n")) / std::max(col("B33n"), bMax3),
+                                       std::abs(x3 / col("X3n") - 1.0)});
+            worst = std::max(worst, e);
+            qInfo("h 50 m, T %4.1f s (ka %.3f, kh %.2f): A11n %.4f (%.4f) B11n %.5f (%.5f) A33n "
+                  "%.4f (%.4f) B33n %.4f (%.4f) X3n %.4f (%.4f)",
+                  2 * kPi / f.omega, k * kA, k * h, a1, col("A11n"), b1, col("B11n"), a3,
+                  col("A33n"), b3, col("B33n"), x3, col("X3n"));
+        }
+        const double a110 = db.addedMassZero(0, 0) / m0, a11i = db.addedMassInfinity(0, 0) / m0,
+                     a33i = db.addedMassInfinity(2, 2) / m0;
+        qInfo("h 50 m: A11(0) %.5f (WAMIT 0.50011), A11(inf) %.5f (0.27388), A33(inf) %.5f "
+              "(0.50005); worst of the rows %.3f %%",
+              a110, a11i, a33i, 100 * worst);
+        QVERIFY2(worst < 0.01, qPrintable(QString::number(worst)));
+        QVERIFY(std::abs(a110 / 0.50011 - 1.0) < 0.01);
+        QVERIFY(std::abs(a11i / 0.27388 - 1.0) < 0.01);
+        QVERIFY(std::abs(a33i / 0.50005 - 1.0) < 0.01);
+    }
+
     void lidsAndSymmetryChangeNothingAtRegularFrequencies()
     {
         HydroOptions opt;
