@@ -11,6 +11,8 @@
 // instead of the default mixed precision); lu_corr_max / lu_corr_mean / lu_fallbacks: refinement
 // corrections per solve and fallbacks to double (bem::denseLuStatistics).
 // BM_zgetrf (double LU), BM_mixedLu (single LU + refinement, 8 right-hand sides), with CPU time.
+// BM_solveFrequencyDepth: the same solve with the ω -> 0, ∞ limits (limits_s) in deep water and
+// at a finite depth (issue 23), for the ratio of the two.
 #include "base/feedback.h"
 #include "hydro/bem/dense_lu.h"
 #include "hydro/bem/kernels.h"
@@ -25,6 +27,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 #include <string_view>
 #include <vector>
@@ -101,13 +104,12 @@ public:
     }
 };
 
-void BM_solveFrequency(benchmark::State& state)
+/// One run of two frequencies (header); depth +∞ = deep water; limits: also the ω -> 0, ∞
+/// problems (their time in limits_s).
+void solveBenchmark(benchmark::State& state, int nPanels, bool symmetry, bool reference,
+                    bool forceDouble, double depth, bool limits)
 {
-    const int nPanels = static_cast<int>(state.range(0));
-    const bool symmetry = state.range(1) != 0;
-    // Third argument 1: the straightforward reference assembly (before the far-pair sharing).
-    bem::setReferenceAssembly(state.range(2) != 0);
-    const bool forceDouble = state.range(3) != 0;
+    bem::setReferenceAssembly(reference);
     if (forceDouble)
         setenv("DAVIT_LU", "double", 1);
     else
@@ -123,7 +125,8 @@ void BM_solveFrequency(benchmark::State& state)
     opt.headings = {0.0, std::numbers::pi / 2};
     opt.useLids = false;
     opt.useSymmetry = symmetry;
-    opt.computeLimits = false;
+    opt.computeLimits = limits;
+    opt.depth = depth;
     std::vector<double> cpuMarks, wallMarks;
     opt.onFrequency = [&](const HydroFrequencyResult&) {
         cpuMarks.push_back(processCpuSeconds());
@@ -153,6 +156,7 @@ void BM_solveFrequency(benchmark::State& state)
     state.counters["unknowns"] = db.nUnknowns;
     state.counters["subproblems"] = G;
     state.counters["rankine_s"] = t.rankine;
+    state.counters["limits_s"] = t.limits;
     state.counters["wave_s"] = t.waveAssembly / nF;
     state.counters["lu_s"] = t.factorisation / nF;
     state.counters["solve_s"] = t.solves / nF;
@@ -162,6 +166,24 @@ void BM_solveFrequency(benchmark::State& state)
         state.counters["freq_wall_s"] = wallMarks[1] - wallMarks[0];
     }
     state.counters["lu_gflops"] = G * (8.0 / 3.0) * m * m * m / (t.factorisation / nF) * 1e-9;
+}
+
+void BM_solveFrequency(benchmark::State& state)
+{
+    // Third argument 1: the straightforward reference assembly (before the far-pair sharing).
+    solveBenchmark(state, static_cast<int>(state.range(0)), state.range(1) != 0,
+                   state.range(2) != 0, state.range(3) != 0,
+                   std::numeric_limits<double>::infinity(), false);
+}
+
+/// The same hemispheres (radius 5 m, draft 5 m, no symmetry, mixed LU) with the ω -> 0, ∞
+/// limits, in deep water (second argument 0) or over a floor at that depth in metres (20 m:
+/// Kh = 1.65 and 4.0 at ω = 0.9, 1.4 rad/s).
+void BM_solveFrequencyDepth(benchmark::State& state)
+{
+    const double h =
+        state.range(1) > 0 ? double(state.range(1)) : std::numeric_limits<double>::infinity();
+    solveBenchmark(state, static_cast<int>(state.range(0)), false, false, false, h, true);
 }
 
 void BM_zgetrf(benchmark::State& state)
@@ -252,6 +274,10 @@ void BM_eigenPartialPivLu(benchmark::State& state)
 
 BENCHMARK(BM_solveFrequency)
     ->ArgsProduct({{500, 1000, 2000, 4000}, {0, 1}, {0}, {0, 1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK(BM_solveFrequencyDepth)
+    ->ArgsProduct({{1000, 2000, 4000}, {0, 20}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK(BM_zgetrf)->Arg(1000)->Arg(2000)->Arg(4000)->Iterations(1)->Unit(benchmark::kSecond);
