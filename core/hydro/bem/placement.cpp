@@ -93,6 +93,38 @@ std::vector<std::string> checkPlacement(const std::vector<PlacedHull>& bodies)
             if (!boxesOverlap(ba, bb, sizeMax))
                 continue; // far apart: neither overlap nor a narrow gap is possible
 
+            // Touching walls: panels of one lying on panels of the other and facing them (a
+            // float sliding on a column meshed as two bodies): no water between them. Checked
+            // before the overlap, which such a pair would trip by chance (a centroid on the
+            // other surface is neither inside nor outside).
+            int touching = 0;
+            Eigen::Vector3d firstTouch = Eigen::Vector3d::Zero();
+            for (const auto& ga : ha.geometry())
+                for (const auto& gb : hb.geometry()) {
+                    if (ga.normal.dot(gb.normal) > -0.99)
+                        continue;
+                    const double size = std::sqrt(std::max(ga.area, gb.area));
+                    const Eigen::Vector3d c = gb.centroid - ga.centroid;
+                    if (c.squaredNorm() > size * size)
+                        continue;
+                    const double d = std::abs(ga.normal.dot(c));
+                    if (d > 1e-3 * size || (c - ga.normal.dot(c) * ga.normal).norm() > 0.5 * size)
+                        continue;
+                    if (touching++ == 0)
+                        firstTouch = 0.5 * (ga.centroid + gb.centroid);
+                }
+            if (touching > 0)
+                throw InputError(
+                    "bodies '" + bodies[a].name + "' and '" + bodies[b].name +
+                        "' touch: their wet surfaces lie on each other, facing, with no water "
+                        "between them (" +
+                        std::to_string(touching) + " panel pairs, the first at " +
+                        fmtPoint(firstTouch) + " m)",
+                    "gap 0 m", "water between every pair of facing walls",
+                    "a float sliding on a column: mesh the two as one body without the touching "
+                    "walls (they carry no flow), or give the float's inner wall a clearance of "
+                    "at least a panel size");
+
             // Overlap: centroids of one inside the other (both ways).
             auto overlapOf = [&](const PanelMesh& from, const PanelMesh& into,
                                  const std::pair<Eigen::Vector3d, Eigen::Vector3d>& box) {

@@ -1,6 +1,9 @@
 #pragma once
 // Placement checks of several bodies in the study frame (core/hydro/bem).
 //
+// Touching: wet panels of two bodies lying on each other (opposite normals, within 1e-3 of
+// their size, footprints overlapping: coincident facing walls, no water between them) are an
+// InputError naming both, the place and how to mesh it.
 // Overlap: a body's wet panel centroid inside another body is an InputError naming both.
 // "Inside" is decided by the solid angle that the other body's wet hull closed by its mirror
 // image about z = 0 subtends (4π inside, 0 outside; Van Oosterom & Strackee 1983 triangle

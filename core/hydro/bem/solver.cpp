@@ -21,6 +21,7 @@
 #include "base/units.h"
 #include "hydro/bem/dense_lu.h"
 #include "hydro/bem/field_kernels.h"
+#include "hydro/bem/identity_checks.h"
 #include "hydro/bem/kernels.h"
 #include "hydro/bem/placement.h"
 #include "hydro/bem/symmetry.h"
@@ -192,6 +193,63 @@ void seaFloorCheck(const SolverPanel& sp, const std::string& where, double h, do
     }
 }
 
+/// Thin parts (a heave plate, a fin, a skeg): two hull panels of one body that face each other
+/// (opposite normals within 37°, neither sharing a corner) closer than a quarter of their size,
+/// the footprint of one over the other. One warning for the thinnest pair, with the ratio
+/// (docs/validation.md, "Thin plates and touching bodies").
+void thinPartCheck(const std::vector<SolverPanel>& hull, const std::vector<int>& meshIndex,
+                   const std::vector<HydroBody>& bodies, double zTol,
+                   std::vector<std::string>& warnings)
+{
+    double worst = 0.25;
+    int wi = -1, wj = -1;
+    double wd = 0.0, ws = 0.0;
+    const int n = static_cast<int>(hull.size());
+    for (int i = 0; i < n; ++i) {
+        const PanelGeometry& gi = hull[static_cast<std::size_t>(i)].geometry;
+        for (int j = i + 1; j < n; ++j) {
+            const SolverPanel& pj = hull[static_cast<std::size_t>(j)];
+            if (pj.body != hull[static_cast<std::size_t>(i)].body)
+                continue;
+            const PanelGeometry& gj = pj.geometry;
+            if (gi.normal.dot(gj.normal) > -0.8)
+                continue;
+            const Eigen::Vector3d c = gj.centroid - gi.centroid;
+            const double size = std::sqrt(std::max(gi.area, gj.area));
+            if (c.squaredNorm() > size * size)
+                continue;
+            const double d = std::abs(gi.normal.dot(c));
+            if (d >= worst * size || (c - gi.normal.dot(c) * gi.normal).norm() > 0.5 * size)
+                continue;
+            bool adjacent = false;
+            for (int a = 0; a < hull[static_cast<std::size_t>(i)].nCorners && !adjacent; ++a)
+                for (int b = 0; b < pj.nCorners && !adjacent; ++b)
+                    adjacent =
+                        (hull[static_cast<std::size_t>(i)].corners[static_cast<std::size_t>(a)] -
+                         pj.corners[static_cast<std::size_t>(b)])
+                            .norm() <= zTol;
+            if (adjacent)
+                continue;
+            worst = d / size;
+            wi = i;
+            wj = j;
+            wd = d;
+            ws = size;
+        }
+    }
+    if (wi < 0)
+        return;
+    const int body = hull[static_cast<std::size_t>(wi)].body;
+    warnings.push_back(
+        "thin part of body '" + bodies[static_cast<std::size_t>(body)].name + "': its wet panels " +
+        std::to_string(meshIndex[static_cast<std::size_t>(wi)] + 1) + " and " +
+        std::to_string(meshIndex[static_cast<std::size_t>(wj)] + 1) + " face each other " +
+        fmt(wd) + " m apart, " + fmt(worst, "%.2f") + " of their size " + fmt(ws) +
+        " m: keep the two faces' panels aligned (mirror images of each other) and the part "
+        "closed by its rim, or refine the faces towards the thickness; check the Haskind and "
+        "energy warnings of this run (docs/validation.md, \"Thin plates and touching bodies\")");
+}
+
 Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& options,
                      std::vector<std::string>& warnings)
 {
@@ -199,6 +257,7 @@ Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& o
     pb.nBodies = static_cast<int>(bodies.size());
     pb.depth = options.depth;
     KeelClearance keel;
+    std::vector<int> hullMeshIndex; // mesh panel index of each hull panel (messages)
     std::vector<SolverPanel> lids;
     double extent = 0.0;
     for (const HydroBody& b : bodies)
@@ -253,6 +312,7 @@ Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& o
                               "centroid z = " + fmt(sp.geometry.centroid.z()) + " m", "<= 0",
                               "clip the mesh at the waterline (mark dry panels DryHull)");
                 pb.panels.push_back(sp);
+                hullMeshIndex.push_back(i);
                 ++nWet;
             }
         }
@@ -265,6 +325,7 @@ Problem buildProblem(const std::vector<HydroBody>& bodies, const HydroOptions& o
     }
     if (!options.useLids)
         warnings.push_back("lids are off: irregular-frequency spikes may appear");
+    thinPartCheck(pb.panels, hullMeshIndex, bodies, zTol, warnings);
     if (keel.ratio < 1.0)
         warnings.push_back("keel clearance " + fmt(keel.clearance) + " m under " + keel.where +
                            " is smaller than its size " + fmt(keel.size) +
@@ -1427,12 +1488,52 @@ HydroDatabase solveHydro(const std::vector<HydroBody>& bodies, const HydroOption
     db.checks.dampingAsymmetry = acc.dampingAsym;
     db.checks.dampingMinEigenRatio = acc.dampingMinEig;
     double hk = 0.0;
-    for (const auto& d : acc.haskindDiff)
+    int hkMode = 0, hkHeading = 0;
+    double hkOmega = 0.0;
+    // Modes whose diffraction force is round-off (the yaw of a body of revolution, of a square
+    // box) are left out: bem::significantModes.
+    const std::vector<bool> diffracted = bem::significantModes(acc.maxDiffraction);
+    for (std::size_t f = 0; f < acc.haskindDiff.size(); ++f) {
+        const auto& d = acc.haskindDiff[f];
         for (int i = 0; i < d.rows(); ++i)
-            if (acc.maxDiffraction(i) > 1e-9 * acc.maxDiffraction.maxCoeff())
+            if (diffracted[static_cast<std::size_t>(i)])
                 for (int h = 0; h < d.cols(); ++h)
-                    hk = std::max(hk, std::abs(d(i, h)) / acc.maxDiffraction(i));
+                    if (std::abs(d(i, h)) / acc.maxDiffraction(i) > hk) {
+                        hk = std::abs(d(i, h)) / acc.maxDiffraction(i);
+                        hkMode = i;
+                        hkHeading = h;
+                        hkOmega = omegas[f];
+                    }
+    }
     db.checks.haskindMaxRelError = hk;
+    const double tol = bem::kIdentityWarningTolerance;
+    if (hk > tol)
+        warnings.push_back(
+            "Haskind check: the diffraction force of " + bem::modeName(db, hkMode) +
+            " from the radiation potential differs from the direct one by " +
+            fmt(100 * hk, "%.1f") + " % of its largest value at ω = " + fmt(hkOmega) +
+            " rad/s, heading " +
+            fmt(radToDeg(options.headings[static_cast<std::size_t>(hkHeading)]), "%.0f") +
+            "° (tolerance " + fmt(100 * tol, "%.0f") +
+            " %): the mesh does not resolve the body (open edges, thin parts, panels large "
+            "against the wavelength) or an irregular frequency remains");
+    double radius = 0.0; // largest horizontal distance of a wet hull point from the origin
+    for (int p = 0; p < pb.nHull; ++p)
+        for (int c = 0; c < pb.panels[static_cast<std::size_t>(p)].nCorners; ++c)
+            radius = std::max(radius, pb.panels[static_cast<std::size_t>(p)]
+                                          .corners[static_cast<std::size_t>(c)]
+                                          .head<2>()
+                                          .norm());
+    const bem::EnergyCheck energy =
+        bem::energyCheck(db, db.symmetry.find("y = 0") != std::string::npos, radius);
+    if (energy.computed && energy.maxRelError > tol)
+        warnings.push_back(
+            "energy check: the damping of " + bem::modeName(db, energy.mode) +
+            " differs from the wave energy its excitation radiates, k/(8πρg c_g)∫|X|²dβ, by " +
+            fmt(100 * energy.maxRelError, "%.1f") + " % of its largest value at ω = " +
+            fmt(energy.omega) + " rad/s (tolerance " + fmt(100 * tol, "%.0f") +
+            " %): the mesh does not resolve the body (open edges, thin parts, panels large "
+            "against the wavelength) or an irregular frequency remains");
     if (acc.worstRcond < 1e-10)
         warnings.push_back("ill-conditioned system at ω = " + fmt(acc.worstRcondOmega) +
                            " rad/s (reciprocal condition " + fmt(acc.worstRcond) +

@@ -20,8 +20,12 @@ struct ProfilePoint {
 };
 
 /// Revolves `profile` (first point on z = 0, last on the axis r = 0). `lidRings` > 0 adds a
-/// lid of that many rings. Hull normals point out of the body, lid normal +z.
-inline PanelMesh revolvedBody(const std::vector<ProfilePoint>& profile, int nAzimuth, int lidRings)
+/// lid of that many rings. Hull normals point out of the body, lid normal +z: away from the
+/// point (0, 0, zMin/2) (convex-enough bodies), or, with byProfile, to the right of the profile
+/// walked from the waterline to the axis (the meridian normal (−dz, dr): any body whose profile
+/// goes round its outside in that order, e.g. a column with a plate).
+inline PanelMesh revolvedBody(const std::vector<ProfilePoint>& profile, int nAzimuth, int lidRings,
+                              bool byProfile = false)
 {
     const double pi = std::numbers::pi;
     std::vector<Eigen::Vector3d> verts;
@@ -75,9 +79,15 @@ inline PanelMesh revolvedBody(const std::vector<ProfilePoint>& profile, int nAzi
             const int k1 = (k + 1) % nAzimuth;
             const auto& a = id[static_cast<std::size_t>(i)];
             const auto& b = id[static_cast<std::size_t>(i + 1)];
+            const double dr =
+                profile[static_cast<std::size_t>(i + 1)].r - profile[static_cast<std::size_t>(i)].r;
+            const double dz =
+                profile[static_cast<std::size_t>(i + 1)].z - profile[static_cast<std::size_t>(i)].z;
+            const double az = 2.0 * pi * (k + 0.5) / nAzimuth;
+            const Eigen::Vector3d meridian(-dz * std::cos(az), -dz * std::sin(az), dr);
             addPanel({a[static_cast<std::size_t>(k)], a[static_cast<std::size_t>(k1)],
                       b[static_cast<std::size_t>(k1)], b[static_cast<std::size_t>(k)]},
-                     PanelKind::WetHull, {}, true);
+                     PanelKind::WetHull, meridian, !byProfile);
         }
     if (lidRings > 0) {
         const double r0 = profile.front().r;
