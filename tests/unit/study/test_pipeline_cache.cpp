@@ -193,6 +193,64 @@ private slots:
         QVERIFY(c.check().ok());
     }
 
+    void depthChangeRecomputesAndStaysApart()
+    {
+        // environment.depth_m = 6 m (4 ship drafts): every panel solution, motion, statistic and
+        // grid gets a new key and is computed (nothing of the deep-water run is reused); the
+        // launch-and-recovery encounter frequencies use the finite-depth k (ω_e = ω + kU in
+        // head seas, k tanh 6k = ω²/g); a second run at that depth takes everything from the
+        // cache, and the deep-water keys stay where they were.
+        const fs::path cache = cacheCopy("depth");
+        Study s = m_study;
+        s.depth = 6.0;
+        const StudyResults shallow = run(s, cache);
+        QVERIFY(shallow.solverCalls > 0);
+        QCOMPARE(shallow.motionSolves, m_first.motionSolves); // the alone motions share a key
+        QCOMPARE(shallow.pair.depth, 6.0);
+        for (const auto& p : shallow.provenance)
+            QCOMPARE(p.fromCache, 0);
+        for (std::size_t k = 0; k < shallow.provenance.size(); ++k)
+            QVERIFY(shallow.provenance[k].key != m_first.provenance[k].key);
+        const std::set<std::string> deepKeys = keysOf(m_first);
+        for (const auto& key : keysOf(shallow))
+            QVERIFY(deepKeys.count(key) == 0);
+        const LarTransferFunctions& t = shallow.transfer;
+        int head = -1, fiveKn = -1;
+        for (int h = 0; h < t.nHeadings(); ++h)
+            if (std::abs(t.headings[static_cast<std::size_t>(h)] - std::acos(-1.0)) < 1e-9)
+                head = h;
+        for (int u = 0; u < t.nSpeeds(); ++u)
+            if (t.speeds[static_cast<std::size_t>(u)] > 0.0)
+                fiveKn = u;
+        QVERIFY(head >= 0 && fiveKn >= 0);
+        for (int w = 0; w < t.nOmegas(); ++w) {
+            const double om = t.omegas[static_cast<std::size_t>(w)];
+            double k = om * om / s.g; // Newton on k tanh 6k = ω²/g
+            for (int i = 0; i < 60; ++i)
+                k -= (k * std::tanh(6 * k) - om * om / s.g) /
+                     (std::tanh(6 * k) + 6 * k / std::pow(std::cosh(6 * k), 2));
+            const double expected = om + k * t.speeds[static_cast<std::size_t>(fiveKn)];
+            QVERIFY(std::abs(t.omegaE[t.cell(fiveKn, head, w)] - expected) < 1e-9);
+        }
+        // Something at 6 m differs from deep water (the lowest ω has kh = 0.33 there).
+        double largestChange = 0.0;
+        for (std::size_t k = 0; k < shallow.grids.size(); ++k) {
+            const auto a = flat(shallow.grids[k]), b = flat(m_first.grids[k]);
+            for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+                if (std::isfinite(a[i]) && std::isfinite(b[i]) && b[i] != 0.0)
+                    largestChange = std::max(largestChange, std::abs(a[i] / b[i] - 1.0));
+        }
+        qInfo("largest change of a grid value between deep water and 6 m: %.1f %%",
+              100 * largestChange);
+        QVERIFY(largestChange > 0.01);
+
+        const StudyResults again = run(s, cache);
+        QCOMPARE(again.solverCalls, 0);
+        QCOMPARE(again.motionSolves, 0);
+        QCOMPARE(keysOf(again), keysOf(shallow));
+        compareGrids(shallow, again);
+    }
+
     void limitsOnlyReusesMotionsAndStatistics()
     {
         const fs::path cache = cacheCopy("limits");
