@@ -4,6 +4,8 @@
 //    of the two equal, sway, roll, yaw opposite, to 1e-6 of the response scale (exact by the
 //    mirror symmetry of the problem; the solve here does NOT use the symmetry reduction);
 //  - symmetry-reduced and full solves agree to 1e-8 (exact algebra);
+//  - the optimised assembly equals the straightforward one to 1e-10, in deep water and at a
+//    finite depth (the far pairs shared between (i, j) and (j, i));
 //  - a pair 75 body lengths apart: each body's coefficients equal the single-body run within
 //    1 %; the cross terms and the change of excitation by the other body are carried by waves
 //    that decay as 1/√R: moving the pair 4x further apart halves them (0.4 .. 0.6);
@@ -375,6 +377,41 @@ private slots:
                       opt.omegas[k], e);
                 QVERIFY2(e < 1e-10, qPrintable(QString::number(e)));
             }
+        }
+    }
+
+    void optimisedAssemblyEqualsStraightforwardAtFiniteDepth()
+    {
+        // The same identity with the finite-depth Green function (h = 4 m, Kh = 0.26 … 10):
+        // its far pairs shared between (i, j) and (j, i) swap the field gradient's horizontal
+        // sign and ∂W/∂z with ∂W/∂ζ (kernels.h); 1e-10 as above.
+        const HydroBody a = lopsided("a", {0, 0, 0}, false, 20, 6, 3);
+        HydroBody b = lopsided("b", {3.5, 1.0, 0}, false, 16, 5, 2);
+        b.yaw = degToRad(25.0);
+        HydroOptions opt;
+        opt.omegas = {0.8, 2.0, 5.0};
+        opt.headings = {0.0, degToRad(70.0)};
+        opt.fieldPoints = {{-3.0, 2.0, 0.0}, {1.7, 0.6, 0.0}};
+        opt.depth = 4.0;
+        NullFeedback fb;
+        bem::setReferenceAssembly(true);
+        const HydroDatabase ref = solveHydro({a, b}, opt, fb);
+        bem::setReferenceAssembly(false);
+        const HydroDatabase fast = solveHydro({a, b}, opt, fb);
+        QVERIFY(ref.nUnknowns > 2 * 96);
+        auto rel = [](const auto& x, const auto& y) {
+            const double m = y.cwiseAbs().maxCoeff();
+            return m > 0 ? (x - y).cwiseAbs().maxCoeff() / m : 0.0;
+        };
+        for (std::size_t k = 0; k < opt.omegas.size(); ++k) {
+            const auto& f = fast.frequencies[k];
+            const auto& r = ref.frequencies[k];
+            QVERIFY(r.ok && f.ok);
+            const double e = std::max({rel(f.addedMass, r.addedMass), rel(f.damping, r.damping),
+                                       rel(f.diffraction, r.diffraction),
+                                       rel(f.radiatedElevation, r.radiatedElevation)});
+            qInfo("h = 4 m, ω %.1f: optimised vs straightforward %.2e", opt.omegas[k], e);
+            QVERIFY2(e < 1e-10, qPrintable(QString::number(e)));
         }
     }
 };
