@@ -35,8 +35,8 @@ RankineValues stripImageIntegrals(const Eigen::Vector3d& x, const SolverPanel& p
     const Eigen::Vector3d& c = panel.geometry.centroid;
     const Eigen::Vector3d& n = panel.geometry.normal;
     const double area = panel.geometry.area;
-    const double near2 = kStripPointFactor * kStripPointFactor * panel.geometry.radius *
-                         panel.geometry.radius;
+    const double near2 =
+        kStripPointFactor * kStripPointFactor * panel.geometry.radius * panel.geometry.radius;
     RankineValues sum;
     double pointSource = 0.0, pointDipole = 0.0;
     for (const StripImage& im : images.images) {
