@@ -6,6 +6,7 @@
 #include "base/version.h"
 #include "hydro/bem/placement.h"
 #include "motion/alongside.h"
+#include "motion/coefficients.h"
 #include "motion/vessel_model.h"
 #include "ops/limits.h"
 #include "store/cache.h"
@@ -39,8 +40,10 @@ double secondsSince(Clock::time_point t0)
 /// Revision of the panel method's numerics within a release: bump it whenever a change moves
 /// any computed coefficient (quadrature rules, tolerances, formulation), so that caches
 /// written by the earlier code are not reused. 2: 2 × 2 Gauss points for far panels with
-/// 0.25 < K·radius <= 1 (were 3 × 3). 3: rows hold the encounter-frequency scattering sets.
-constexpr int kPanelMethodRevision = 3;
+/// 0.25 < K·radius <= 1 (were 3 × 3). 3: rows hold the encounter-frequency scattering sets. 4: Haskind/energy identity and
+/// thin-part warnings stored with the rows (finite depth in the solver; deep-water arithmetic
+/// unchanged).
+constexpr int kPanelMethodRevision = 4;
 
 /// Solver identity for cache keys: a change of the panel method must change this string.
 std::string solverVersion()
@@ -192,6 +195,7 @@ HydroOptions StudySetup::hydroOptions(bool withFieldPoint, bool pair) const
     o.headings = study.headings;
     o.rho = study.rho;
     o.g = study.g;
+    o.depth = study.depth;
     o.useLids = study.hydro.lids;
     o.useSymmetry = true;
     o.computeLimits = true;
@@ -265,9 +269,9 @@ StudySetup prepareStudy(const Study& study, StabilityRule stability)
     }
     s.surfacePointBelowP = Eigen::Vector3d(below.x(), below.y(), 0.0);
     s.hydroOmegas = hydroFrequencyGrid(study);
-    s.scattering = std::make_shared<const ScatteringPlan>(
-        planScattering(s.hydroOmegas, study.headings, study.omegas,
-                       *std::max_element(study.speeds.begin(), study.speeds.end()), study.g));
+    s.scattering = std::make_shared<const ScatteringPlan>(planScattering(
+        s.hydroOmegas, study.headings, study.omegas,
+        *std::max_element(study.speeds.begin(), study.speeds.end()), study.g, 0.0, study.depth));
     // Overlap and gap checks of the solver (names both bodies on overlap).
     std::vector<bem::PlacedHull> placed;
     for (const HydroBody& b : s.pairBodies()) {
@@ -317,8 +321,7 @@ HydroDatabase solveConfiguration(const std::string& label, const std::vector<Hyd
     std::vector<HydroFrequencyResult> have;
     std::optional<HydroDatabase> stored;
     // The key also names the motions derived from this solution (with or without a cache).
-    prov.key = store::panelSolutionKey(bodies, options, std::numeric_limits<double>::infinity(),
-                                       solverVersion());
+    prov.key = store::panelSolutionKey(bodies, options, options.depth, solverVersion());
     if (cache) {
         cache->beginHydroRun(prov.key, label);
         stored = cache->loadHydroDatabase(prov.key);
@@ -728,6 +731,9 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
         in.headings = st.headings;
         in.omegas = st.omegas;
         in.g = st.g;
+        if (std::isfinite(st.depth))
+            for (double w : in.omegas)
+                in.wavenumbers.push_back(waveNumber(w, st.g, st.depth));
         in.geometry.shipReference = Eigen::Vector3d::Zero();
         in.geometry.boatReference = r.setup.boatPosition;
         in.geometry.boatYaw = r.setup.boatYaw;
@@ -916,7 +922,7 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     // with steps up to 0.1 rad/s (the default) finds every wave it needs in the stored rows.
     setup.scattering = std::make_shared<const ScatteringPlan>(
         planScattering(setup.hydroOmegas, s.headings, waveOmegas, knotsToMs(ranges.speedMaxKn), s.g,
-                       std::max(0.1, ranges.omegaEStep)));
+                       std::max(0.1, ranges.omegaEStep), s.depth));
     store::Cache cache = store::Cache::open(options.cachePath);
     DatabaseReport rep;
     rep.omegas = setup.hydroOmegas;

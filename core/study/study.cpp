@@ -174,6 +174,9 @@ void Study::validate() const
           formatNumber(g) + " m/s²",
           formatNumber(kGravityMin) + " .. " + formatNumber(kGravityMax) + " m/s²",
           "use 9.80665 m/s²");
+    check(std::isinf(depth) ? depth > 0 : depth > 0 && depth <= 1e4, "environment.depth_m",
+          "(water depth) is out of range", formatNumber(depth) + " m", "0 < h <= 10000 m",
+          "give the water depth in metres, or leave it out for deep water");
     check(sea.hs > 0 && sea.hs < 30, "sea.hs_m", "(significant wave height) is out of range",
           formatNumber(sea.hs) + " m", "0 < Hs < 30 m", "give Hs in metres");
     check(sea.tp > 0.5 && sea.tp < 40, "sea.tp_s", "(peak period) is out of range",
@@ -247,6 +250,7 @@ Study studyFromJson(const std::string& text, const fs::path& file)
     if (auto e = r.optionalObject("environment")) {
         s.rho = e->number("rho_kg_m3", s.rho);
         s.g = e->number("g_m_s2", s.g);
+        s.depth = e->number("depth_m", s.depth);
         e->finish();
     }
     readSea(r, s);
@@ -316,6 +320,8 @@ std::string studyToJson(const Study& s, const fs::path& relativeTo)
                       {"longitudinal_offset_m", s.placement.longitudinalOffset},
                       {"yaw_deg", radToDeg(s.placement.yaw)}};
     j["environment"] = {{"rho_kg_m3", s.rho}, {"g_m_s2", s.g}};
+    if (std::isfinite(s.depth))
+        j["environment"]["depth_m"] = s.depth;
     j["sea"] = {{"name", s.sea.name},   {"spectrum", s.sea.spectrum},
                 {"hs_m", s.sea.hs},     {"tp_s", s.sea.tp},
                 {"gamma", s.sea.gamma}, {"spreading_s", s.sea.spreadingS}};
