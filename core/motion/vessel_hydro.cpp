@@ -40,6 +40,18 @@ std::string stabilityText(const Vessel& v, const StaticStability& s, bool withGm
     return buf;
 }
 
+/// Reads a mesh the vessel names (key 'hull' or 'lid'); an error names the vessel and the key
+/// before the reader's own "file:line: problem".
+PanelMesh readVesselMesh(const Vessel& v, const std::filesystem::path& path, const char* key)
+{
+    try {
+        return readMesh(path);
+    } catch (const InputError& e) {
+        throw InputError("vessel '" + v.name + "': key '" + key + "': " + e.problem(), e.value(),
+                         e.limit(), e.fix());
+    }
+}
+
 } // namespace
 
 PreparedVessel prepareVessel(const Vessel& v, double rho, double g)
@@ -48,7 +60,7 @@ PreparedVessel prepareVessel(const Vessel& v, double rho, double g)
     p.rho = rho;
     p.g = g;
     const Eigen::Vector3d toReference(-v.referencePoint.x(), -v.referencePoint.y(), 0.0);
-    PanelMesh hull = readMesh(v.hullPath());
+    PanelMesh hull = readVesselMesh(v, v.hullPath(), "hull");
     hull.transform(Eigen::Matrix3d::Identity(), toReference);
     const auto [lo, hi] = hull.bounds();
     if (!(v.draft <= hi.z() - lo.z()))
@@ -64,7 +76,7 @@ PreparedVessel prepareVessel(const Vessel& v, double rho, double g)
     options.hullName = v.hullPath().string();
     PanelMesh lid;
     if (!v.lidFile.empty()) {
-        lid = readMesh(v.lidPath());
+        lid = readVesselMesh(v, v.lidPath(), "lid");
         lid.transform(Eigen::Matrix3d::Identity(), toReference);
         options.lid = &lid;
         options.lidName = v.lidPath().string();

@@ -30,8 +30,9 @@ struct PreparedVessel {
 /// point is the origin, positions it at the vessel's draft, trim and heel, clips and lids it
 /// (with the vessel's lid file when it has one, else the hull file's own lid panels, else
 /// Davit's lid; mesh/lid.h). Throws InputError naming the vessel and key 'draft' when the draft
-/// exceeds the hull's height. Warns when the displacement ρ∇ differs from the mass by more
-/// than 1 % or the centre of buoyancy and gravity are more than 0.5 % of Lpp apart
+/// exceeds the hull's height, and naming the vessel and key 'hull' or 'lid' (then the reader's
+/// file:line: problem) when a mesh cannot be read. Warns when the displacement ρ∇ differs from the
+/// mass by more than 1 % or the centre of buoyancy and gravity are more than 0.5 % of Lpp apart
 /// horizontally (not in equilibrium), and when the vessel is statically unstable (below).
 PreparedVessel prepareVessel(const Vessel& vessel, double rho, double g);
 

@@ -132,6 +132,8 @@ vessel("box_unstable", zg="1000.0")
 vessel("box_vessel_lid", lid='\n  "lid": "box_lid.gdf",')
 vessel("vessel_mass_1e999", replace=[('"mass": 8200.0', '"mass": 1e999')])
 vessel("vessel_version_string", replace=[('"version": 1', '"version": "1"')])
+# Item 4: a hull file that does not exist is named with the vessel and the key.
+vessel("vessel_hull_missing", replace=[('"hull": "box_wet.gdf"', '"hull": "box_missing.gdf"')])
 # Item 1 of issue 15: an external stiffness of 1e308 (matrix entries are limited to 1e20).
 vessel("vessel_external_1e308",
        extra=',\n  "external_stiffness": [[1e308, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], '
