@@ -10,7 +10,9 @@ if(TARGET davit-cli)
   add_test(NAME cli_mesh_bad_files
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:davit-cli> -DBAD=${DAVIT_TEST_DATA_DIR}/bad
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_files.cmake)
-  set_tests_properties(cli_mesh_bad_files PROPERTIES LABELS unit TIMEOUT 120)
+  math(EXPR _timeout "120 * ${DAVIT_TEST_TIMEOUT_FACTOR}")
+  set_tests_properties(cli_mesh_bad_files PROPERTIES LABELS unit TIMEOUT ${_timeout}
+                       ENVIRONMENT "${DAVIT_SANITIZER_ENV}")
 endif()
 
 # Lids in the input and the limits of hostile meshes (issue 15).

@@ -25,10 +25,18 @@ target_compile_definitions(test_store_kill PRIVATE
                            STORE_HELPER="$<TARGET_FILE:store_writer_helper>")
 davit_set_warnings(test_store_kill)
 add_dependencies(test_store_kill store_writer_helper)
+# The limits of these plain add_test entries scale with DAVIT_TEST_TIMEOUT_FACTOR like those of
+# davit_add_test, and a sanitizer build gives them its environment too.
+math(EXPR _kill_timeout "120 * ${DAVIT_TEST_TIMEOUT_FACTOR}")
 foreach(_case newFile newFileTornWrites schema2File schema2FileTornWrites)
   add_test(NAME test_store_crash_kill_${_case} COMMAND test_store_kill ${_case})
-  set_tests_properties(test_store_crash_kill_${_case} PROPERTIES LABELS unit TIMEOUT 120
-                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=120000")
+  set_tests_properties(test_store_crash_kill_${_case} PROPERTIES LABELS unit
+                       TIMEOUT ${_kill_timeout} ENVIRONMENT
+                       "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${_kill_timeout}000")
+  if(DAVIT_SANITIZER_ENV)
+    set_property(TEST test_store_crash_kill_${_case} APPEND PROPERTY ENVIRONMENT
+                 ${DAVIT_SANITIZER_ENV})
+  endif()
 endforeach()
 
 # davit-cli db end to end (script: cli_db_test.cmake).
@@ -38,7 +46,9 @@ add_test(NAME test_store_cli
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_db_work
                  -DDATA=${PROJECT_SOURCE_DIR}/tests/data/cache
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_db_test.cmake)
-set_tests_properties(test_store_cli PROPERTIES LABELS unit TIMEOUT 120)
+math(EXPR _timeout "120 * ${DAVIT_TEST_TIMEOUT_FACTOR}")
+set_tests_properties(test_store_cli PROPERTIES LABELS unit TIMEOUT ${_timeout}
+                     ENVIRONMENT "${DAVIT_SANITIZER_ENV}")
 
 # davit-cli run on a damaged and on a read-only cache (script: cache_run_test.cmake).
 add_test(NAME test_store_cli_run
@@ -47,4 +57,6 @@ add_test(NAME test_store_cli_run
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_run_work
                  -DSTUDY=${PROJECT_SOURCE_DIR}/tests/data/cache/tiny_study/study.davit
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cache_run_test.cmake)
-set_tests_properties(test_store_cli_run PROPERTIES LABELS unit TIMEOUT 240)
+math(EXPR _timeout "240 * ${DAVIT_TEST_TIMEOUT_FACTOR}")
+set_tests_properties(test_store_cli_run PROPERTIES LABELS unit TIMEOUT ${_timeout}
+                     ENVIRONMENT "${DAVIT_SANITIZER_ENV}")
