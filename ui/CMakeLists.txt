@@ -6,7 +6,9 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 
 set(DAVIT_PLOT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/polar_painter.cpp
-                       ${CMAKE_CURRENT_SOURCE_DIR}/polar_painter.h)
+                       ${CMAKE_CURRENT_SOURCE_DIR}/polar_painter.h
+                       ${CMAKE_CURRENT_SOURCE_DIR}/polar_policy.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/polar_policy.h)
 add_library(davit_plot STATIC ${DAVIT_PLOT_SOURCES})
 target_include_directories(davit_plot PUBLIC ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(davit_plot PUBLIC Qt6::Gui Qt6::Svg Eigen3::Eigen davit_study)

@@ -2,11 +2,13 @@
 
 #include "background_task.h"
 #include "cache_view.h"
+#include "crane_editor.h"
 #include "hull_view.h"
 #include "import_hull_dialog.h"
 #include "limits_editor.h"
 #include "line_chart.h"
 #include "polar_painter.h"
+#include "polar_policy.h"
 #include "polar_view.h"
 #include "study_document.h"
 #include "study_scene.h"
@@ -125,8 +127,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_statistic = new QComboBox(results);
     m_statistic->addItems({tr("significant"), tr("RMS")});
     m_exportConfig = new QComboBox(results);
-    m_exportConfig->addItems(
-        {QStringLiteral("interaction"), QStringLiteral("alone"), QStringLiteral("difference")});
+    m_exportConfig->addItems({QStringLiteral("interaction"), QStringLiteral("alone"),
+                              QStringLiteral("difference"), QStringLiteral("free_floating")});
+    m_exportConfig->setToolTip(tr("alone: no interaction (boat held by its lines); "
+                                  "free_floating: no interaction and no lines"));
     auto* exportPlot = new QPushButton(tr("Export plot…"), results);
     auto* exportGrid = new QPushButton(tr("Export grid (CSV)…"), results);
     bar->addWidget(new QLabel(tr("Parameter:"), results));
@@ -402,7 +406,8 @@ void MainWindow::buildEditors()
     m_gap->setObjectName(QStringLiteral("gapSpin"));
     m_gap->setToolTip(tr("Ship side to boat side at the waterline"));
     m_offset = spin(placement, -500, 500, 0.5, 2, QStringLiteral(" m"));
-    m_offset->setToolTip(tr("Boat reference point x minus crane tip x, ship axes"));
+    m_offset->setToolTip(tr("Boat reference point x minus the crane's x (its pedestal, else the "
+                            "ship's crane_tip point), ship axes"));
     m_yaw = spin(placement, -180, 180, 1, 1, QStringLiteral("°"));
     m_yaw->setToolTip(tr("Boat heading relative to the ship, positive bow to port"));
     pf->addRow(tr("Boat side"), m_side);
@@ -428,6 +433,12 @@ void MainWindow::buildEditors()
         if (!m_refreshing)
             tryEdit(tr("Change yaw"), QStringLiteral("placement.yaw"),
                     [v](Study& s) { s.placement.yaw = degToRad(v); });
+    });
+    m_crane = new CraneEditor(placement);
+    pf->addRow(m_crane);
+    connect(m_crane, &CraneEditor::edited, this, [this](const CraneSpec& c) {
+        if (!m_refreshing)
+            tryEdit(tr("Change crane"), QStringLiteral("crane"), [c](Study& s) { s.crane = c; });
     });
     m_editors->addWidget(placement);
 
@@ -566,6 +577,7 @@ void MainWindow::refreshEditors()
         m_gap->setValue(s.placement.gap);
         m_offset->setValue(s.placement.longitudinalOffset);
         m_yaw->setValue(radToDeg(s.placement.yaw));
+        m_crane->setCrane(s.crane);
         m_seaName->setText(QString::fromStdString(s.sea.name));
         m_spectrum->setCurrentText(QString::fromStdString(s.sea.spectrum));
         m_hs->setValue(s.sea.hs);
@@ -877,6 +889,8 @@ void MainWindow::rebuildScene()
                 self->m_view->setObjects(std::move(scene.objects));
                 self->m_view->setPoints(scene.craneTip, scene.liftingPoint);
                 self->m_view->setErrorText(scene.error);
+                self->m_view->setWarningText(scene.craneWarnings.join(QLatin1Char('\n')));
+                self->m_crane->setWarnings(scene.craneWarnings);
                 if (!scene.error.isEmpty())
                     self->appendMessage(static_cast<int>(LogLevel::Error), scene.error);
                 const QString shown = self->messagesText();
@@ -1021,8 +1035,8 @@ void MainWindow::showResults()
         const LarStatistics& stats = m_results->statistics;
         const OperabilityMap a = computeOperability(stats, limits, Configuration::Alone);
         const OperabilityMap i = computeOperability(stats, limits, Configuration::Interaction);
-        const PolarGrid ga = a.utilisationGrid(stats.seaState);
-        const PolarGrid gi = i.utilisationGrid(stats.seaState);
+        const PolarGrid ga = a.utilisationGrid(stats.seaState, st);
+        const PolarGrid gi = i.utilisationGrid(stats.seaState, st);
         auto pct = [](const OperabilityMap& m) {
             return tr("operable %1 % of cells").arg(100.0 * m.operableFraction, 0, 'f', 0);
         };
@@ -1075,17 +1089,37 @@ void MainWindow::showCell(int speed, int heading)
                                 {tr("interaction"), c.omega, c.spectrumInteraction}});
 }
 
+std::pair<PolarGrid, PolarPaintOptions> MainWindow::exportSource(int config) const
+{
+    // 0 interaction, 1 alone, 2 difference: the plots as shown; 3 free_floating: the grid of the
+    // shown parameter and statistic with the colour policy of every export (polar_policy.h).
+    if (config >= 0 && config <= 2) {
+        const PolarView* v = m_polar->view(config == 0 ? 1 : config == 1 ? 0 : 2);
+        PolarPaintOptions o = v->options();
+        o.highlightSpeed = o.highlightHeading = -1;
+        return {v->grid(), o};
+    }
+    const std::string name = m_parameter->currentData().toString().toStdString();
+    if (!m_results || name == "operability_utilisation" || config != 3)
+        return {};
+    const std::vector<PolarGrid> grids = resultGrids(*m_results, m_statistic->currentIndex() == 0);
+    for (const PolarGrid& g : grids)
+        if (g.parameter == name && g.configuration == "free_floating")
+            return {g, colourPolicy(g, colourPartners(g, grids))};
+    return {};
+}
+
 void MainWindow::exportPlot()
 {
-    const int i = m_exportConfig->currentIndex(); // interaction, alone, difference
-    const PolarView* v = m_polar->view(i == 0 ? 1 : i == 1 ? 0 : 2);
-    if (v->grid().values.size() == 0) {
+    const int i = m_exportConfig->currentIndex();
+    const auto [grid, options] = exportSource(i);
+    if (grid.values.size() == 0) {
         m_statusText->setText(tr("Nothing to export: run the study first."));
         return;
     }
     const QString f = QFileDialog::getSaveFileName(
         this, tr("Export plot"),
-        QString::fromStdString(v->grid().parameter + "_" + v->grid().configuration + ".png"),
+        QString::fromStdString(grid.parameter + "_" + grid.configuration + ".png"),
         tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
     if (f.isEmpty())
         return;
@@ -1097,14 +1131,14 @@ void MainWindow::exportPlot()
 void MainWindow::exportGrid()
 {
     const int i = m_exportConfig->currentIndex();
-    const PolarView* v = m_polar->view(i == 0 ? 1 : i == 1 ? 0 : 2);
-    if (v->grid().values.size() == 0) {
+    const auto [grid, options] = exportSource(i);
+    if (grid.values.size() == 0) {
         m_statusText->setText(tr("Nothing to export: run the study first."));
         return;
     }
     const QString f = QFileDialog::getSaveFileName(
         this, tr("Export grid"),
-        QString::fromStdString(v->grid().parameter + "_" + v->grid().configuration + ".csv"),
+        QString::fromStdString(grid.parameter + "_" + grid.configuration + ".csv"),
         tr("CSV (*.csv)"));
     if (f.isEmpty())
         return;
@@ -1115,12 +1149,10 @@ void MainWindow::exportGrid()
 
 bool MainWindow::exportPlotTo(const QString& path, int config, QString* error)
 {
-    const PolarView* v = m_polar->view(config == 0 ? 1 : config == 1 ? 0 : 2);
+    const auto [grid, options] = exportSource(config);
     QString err;
-    PolarPaintOptions o = v->options();
-    o.highlightSpeed = o.highlightHeading = -1;
-    const bool ok = v->grid().values.size() > 0 && exportPolar(v->grid(), path, &err, o);
-    if (v->grid().values.size() == 0)
+    const bool ok = grid.values.size() > 0 && exportPolar(grid, path, &err, options);
+    if (grid.values.size() == 0)
         err = tr("Nothing to export: run the study first.");
     if (error)
         *error = err;
@@ -1130,10 +1162,10 @@ bool MainWindow::exportPlotTo(const QString& path, int config, QString* error)
 
 bool MainWindow::exportGridTo(const QString& path, int config, QString* error)
 {
-    const PolarView* v = m_polar->view(config == 0 ? 1 : config == 1 ? 0 : 2);
+    const auto [grid, options] = exportSource(config);
     QString err;
-    const bool ok = v->grid().values.size() > 0 && exportPolarCsv(v->grid(), path, &err);
-    if (v->grid().values.size() == 0)
+    const bool ok = grid.values.size() > 0 && exportPolarCsv(grid, path, &err);
+    if (grid.values.size() == 0)
         err = tr("Nothing to export: run the study first.");
     if (error)
         *error = err;

@@ -5,10 +5,13 @@
 // views, edges, normals, waterplane), Study (Run, Cancel), Help (About). Layout and recent files
 // persist in QSettings. Long work (loading hulls, running the study) runs on worker threads.
 
+#include "polar_painter.h"
+
 #include <QMainWindow>
 
 #include <memory>
 #include <string>
+#include <utility>
 
 class QLabel;
 class QPlainTextEdit;
@@ -39,6 +42,7 @@ class BackgroundTask;
 class LimitsEditor;
 class FrequencyGridEditor;
 class CacheView;
+class CraneEditor;
 class VesselEditor;
 
 class MainWindow : public QMainWindow {
@@ -79,6 +83,9 @@ public:
     bool exportPlotTo(const QString& path, int config, QString* error = nullptr);
     /// Writes the grid of configuration `config` as CSV (core writePolarCsv).
     bool exportGridTo(const QString& path, int config, QString* error = nullptr);
+    /// The grid and paint options an export of `config` writes (0 interaction, 1 alone,
+    /// 2 difference as shown, 3 free_floating of the shown parameter); an empty grid when none.
+    std::pair<PolarGrid, PolarPaintOptions> exportSource(int config) const;
     /// The cache file the study runs use (base/paths.h defaultCachePath: $DAVIT_CACHE, XDG).
     QString cachePath() const;
     /// Status bar text (tests).
@@ -156,6 +163,7 @@ private:
     // Editors
     QComboBox* m_side = nullptr;
     QDoubleSpinBox* m_gap = nullptr;
+    CraneEditor* m_crane = nullptr;
     QDoubleSpinBox* m_offset = nullptr;
     QDoubleSpinBox* m_yaw = nullptr;
     QLineEdit* m_seaName = nullptr;

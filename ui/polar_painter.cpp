@@ -1,6 +1,7 @@
 #include "polar_painter.h"
 
 #include "base/error.h"
+#include "ops/lar_parameters.h"
 #include "study/results_io.h"
 
 #include <QFileInfo>
@@ -172,13 +173,40 @@ QString number(double v)
 
 QString configurationText(const std::string& c)
 {
-    if (c == "alone")
-        return QStringLiteral("each vessel alone (no interaction)");
-    if (c == "interaction")
-        return QStringLiteral("pair with interaction");
-    if (c == "difference")
-        return QStringLiteral("difference: interaction − alone");
-    return qs(c);
+    return qs(configurationTitle(c));
+}
+
+/// Radius of the flag mark of cell (i, j): a fifth of the smaller of its radial depth and its
+/// arc length at mid radius, at least 1.5 device units and at most 0.45 font sizes.
+double markRadius(const AxisBounds& sb, const AxisBounds& hb, std::size_t i, std::size_t j,
+                  double scale, double f)
+{
+    const double depth = (sb.hi[i] - sb.lo[i]) * scale;
+    const double mid = 0.5 * (sb.lo[i] + sb.hi[i]) * scale;
+    const double arc = mid * (hb.hi[j] - hb.lo[j]) * kPiD / 180.0;
+    return std::clamp(0.2 * std::min(depth, arc), 1.5, 0.45 * f);
+}
+
+/// The marks of the flagged cells (polar_painter.h); returns how many were drawn.
+int drawFlagMarks(QPainter& painter, const PolarGrid& grid, const PolarLayout& L,
+                  const AxisBounds& sb, const AxisBounds& hb)
+{
+    const double scale = L.radius / L.outerSpeedKn;
+    int n = 0;
+    for (Eigen::Index i = 0; i < grid.values.rows(); ++i)
+        for (Eigen::Index j = 0; j < grid.values.cols(); ++j) {
+            if (!grid.flagsAt(i, j))
+                continue;
+            const auto si = static_cast<std::size_t>(i), hj = static_cast<std::size_t>(j);
+            const double r = 0.5 * (sb.lo[si] + sb.hi[si]) * scale;
+            const QPointF c = polarPoint(L.centre, r, 0.5 * (hb.lo[hj] + hb.hi[hj]));
+            const double m = markRadius(sb, hb, si, hj, scale, L.fontPx);
+            painter.setPen(QPen(Qt::white, 0.45 * m));
+            painter.setBrush(Qt::black);
+            painter.drawEllipse(c, m, m);
+            ++n;
+        }
+    return n;
 }
 
 QColor lerp(const QColor& a, const QColor& b, double t)
@@ -335,6 +363,18 @@ QPointF PolarPainter::cellCentre(const PolarCell& cell, const QRectF& rect, cons
     return polarPoint(L.centre, r, 0.5 * (hb.lo[j] + hb.hi[j]));
 }
 
+double PolarPainter::flagMarkRadius(const PolarCell& cell, const QRectF& rect,
+                                    const PolarGrid& grid, const PolarPaintOptions& o)
+{
+    if (!gridUsable(grid) || !cell.valid() || cell.speed >= static_cast<int>(grid.speeds.size()) ||
+        cell.heading >= static_cast<int>(grid.headings.size()))
+        return 0.0;
+    const PolarLayout L = layout(rect, grid, o);
+    return markRadius(speedBoundsKn(grid.speeds), headingBoundsDeg(grid.headings),
+                      static_cast<std::size_t>(cell.speed), static_cast<std::size_t>(cell.heading),
+                      L.radius / L.outerSpeedKn, L.fontPx);
+}
+
 void PolarPainter::paint(QPainter& painter, const QRectF& rect, const PolarGrid& grid,
                          const PolarPaintOptions& o)
 {
@@ -466,6 +506,8 @@ void PolarPainter::paint(QPainter& painter, const QRectF& rect, const PolarGrid&
         painter.drawPath(contour);
     }
 
+    const int flagged = o.flagMarks ? drawFlagMarks(painter, grid, L, sb, hb) : 0;
+
     // Hover outline.
     if (o.highlightSpeed >= 0 && o.highlightSpeed < ns && o.highlightHeading >= 0 &&
         o.highlightHeading < nh) {
@@ -550,14 +592,31 @@ void PolarPainter::paint(QPainter& painter, const QRectF& rect, const PolarGrid&
             QRectF(bar.left() - f * 3, bar.top() - f * 2.2, bar.width() + f * 8, f * 1.4),
             Qt::AlignLeft | Qt::AlignVCenter, unitText);
         if (o.limitContour && grid.limit > 0) {
+            // Outside the range the line sits at the bar's end and the legend says so.
             const double y = yOf(std::clamp(grid.limit, vlo, vhi));
             painter.setPen(QPen(Qt::black, f * 0.16));
             painter.drawLine(QPointF(bar.left() - f * 0.3, y), QPointF(bar.right(), y));
             painter.setPen(ink);
+            const QString where = grid.limit > vhi   ? QStringLiteral(" (above the scale)")
+                                  : grid.limit < vlo ? QStringLiteral(" (below the scale)")
+                                                     : QString();
             painter.drawText(
                 QRectF(bar.left() - f * 3, bar.bottom() + f * 0.6, bar.width() + f * 8, f * 1.4),
                 Qt::AlignLeft | Qt::AlignVCenter,
-                QStringLiteral("━ limit %1 %2").arg(number(grid.limit), qs(grid.unit)));
+                QStringLiteral("━ limit %1 %2%3").arg(number(grid.limit), qs(grid.unit), where));
+        }
+        if (flagged > 0) {
+            const QRectF legend(bar.left() - f * 3, bar.bottom() + f * 2.0, bar.width() + f * 8,
+                                f * 1.4);
+            const double m = 0.35 * f;
+            const QPointF dot(legend.left() + m + f * 0.1, legend.center().y());
+            painter.setPen(QPen(Qt::white, 0.45 * m));
+            painter.setBrush(Qt::black);
+            painter.drawEllipse(dot, m, m);
+            painter.setPen(ink);
+            painter.drawText(legend.adjusted(2 * m + f * 0.4, 0, 0, 0),
+                             Qt::AlignLeft | Qt::AlignVCenter,
+                             QStringLiteral("flagged: %1 cells").arg(flagged));
         }
     }
     painter.restore();

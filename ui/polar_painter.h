@@ -12,9 +12,15 @@
 //
 // Colours: a perceptually uniform sequential map (viridis) over [min, max] of the finite values
 // unless the options give a range; a diverging blue-white-red map symmetric about 0 for
-// differences. Non-finite values are drawn hatched grey ("no data"). A limit > 0 draws the
-// boundary between cells above and at-or-below the limit as a thick contour, and the legend
-// says what it is. Title: parameter, statistic, unit, sea state and configuration.
+// differences. Which range and map a plot gets is the colour policy of polar_policy.h (one for
+// the GUI and every export). Non-finite values are drawn hatched grey ("no data"). A limit > 0
+// draws the boundary between cells above and at-or-below the limit as a thick contour and a
+// line on the colour bar (at the bar's end, "above/below the scale", when outside the range),
+// and the legend says what it is. Title: parameter, statistic, unit, sea state and
+// configuration (its title, ops/lar_parameters.h configurationTitle).
+// Flags: a cell with cell flags (PolarGrid::flags, ops/cell_flags.h) carries a mark in its
+// middle, a black disc in a white ring that shows on every colour, drawn as vector paths so it
+// survives PNG, SVG and PDF; the legend under the colour bar counts the flagged cells.
 //
 // Thread-safety: paint() uses only QPainter and fonts, so it runs without widgets (a
 // QGuiApplication, e.g. on the offscreen platform, is enough).
@@ -47,6 +53,7 @@ struct PolarPaintOptions {
     bool colourBar = true;     ///< colour bar with unit at the right
     bool headingLabels = true; ///< μ labels around the rim and speed ring labels
     bool limitContour = true;  ///< draw grid.limit (if > 0) as a contour
+    bool flagMarks = true;     ///< mark the cells that have cell flags
     QString extraTitle;        ///< appended to the second title line
     QColor background = Qt::white;
     int highlightSpeed = -1;   ///< index of a cell to outline (hover), or -1
@@ -100,6 +107,11 @@ public:
     /// The colour range [min, max] the painter uses for this grid and options.
     static std::pair<double, double> valueRange(const PolarGrid& grid,
                                                 const PolarPaintOptions& options);
+
+    /// Radius (device units) of the flag mark of a cell whose centre is at cellCentre(); 0 for
+    /// an invalid cell.
+    static double flagMarkRadius(const PolarCell& cell, const QRectF& rect, const PolarGrid& grid,
+                                 const PolarPaintOptions& options = {});
 
     /// Screen angle of relative sea direction μ (rad), in degrees clockwise from the top:
     /// θ = 180° − μ, wrapped to [0, 360).

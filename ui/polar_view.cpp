@@ -1,5 +1,8 @@
 #include "polar_view.h"
 
+#include "ops/cell_flags.h"
+#include "polar_policy.h"
+
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
@@ -46,11 +49,20 @@ QString PolarView::describeCell(const PolarCell& c) const
     if (!c.valid() || c.speed >= m_grid.values.rows() || c.heading >= m_grid.values.cols())
         return {};
     const double v = m_grid.values(c.speed, c.heading);
-    return QStringLiteral("%1 kn, μ %2°: %3 %4 (%5)")
-        .arg(m_grid.speeds[static_cast<std::size_t>(c.speed)] / kKnotMs, 0, 'g', 3)
-        .arg(m_grid.headings[static_cast<std::size_t>(c.heading)] * 180.0 / kPiD, 0, 'f', 0)
-        .arg(std::isfinite(v) ? QString::number(v, 'g', 3) : QStringLiteral("no data"))
-        .arg(QString::fromStdString(m_grid.unit), QString::fromStdString(m_grid.statistic));
+    QString text =
+        QStringLiteral("%1 kn, μ %2°: %3 %4 (%5)")
+            .arg(m_grid.speeds[static_cast<std::size_t>(c.speed)] / kKnotMs, 0, 'g', 3)
+            .arg(m_grid.headings[static_cast<std::size_t>(c.heading)] * 180.0 / kPiD, 0, 'f', 0)
+            .arg(std::isfinite(v) ? QString::number(v, 'g', 3) : QStringLiteral("no data"))
+            .arg(QString::fromStdString(m_grid.unit), QString::fromStdString(m_grid.statistic));
+    // The cell's flags with their reasons (ops/cell_flags.h), as the CSV and summary.json.
+    const std::string& note = m_grid.noteAt(c.speed, c.heading);
+    if (m_grid.flagsAt(c.speed, c.heading))
+        text += QStringLiteral(" — flagged: ") +
+                (note.empty()
+                     ? QString::fromStdString(cellFlagNames(m_grid.flagsAt(c.speed, c.heading)))
+                     : QString::fromStdString(note));
+    return text;
 }
 
 QPoint PolarView::cellCentre(const PolarCell& cell) const
@@ -145,15 +157,10 @@ void PolarCompareWidget::setGrids(const PolarGrid& alone, const PolarGrid& inter
         m_selected = {};
         m_readout->setText(hint());
     }
-    // Same colour scale for alone and interaction so that the two can be compared by eye.
-    PolarPaintOptions o;
-    const auto [a0, a1] = PolarPainter::valueRange(alone, o);
-    const auto [i0, i1] = PolarPainter::valueRange(interaction, o);
-    o.valueMin = std::min(a0, i0);
-    o.valueMax = std::max(a1, i1);
-    PolarPaintOptions d;
-    d.colourMap = ColourMap::Diverging;
-    PolarPaintOptions opts[3] = {o, o, d};
+    // The colour policy of every export (polar_policy.h): alone and interaction share one
+    // range, the difference is diverging about 0.
+    PolarPaintOptions opts[3] = {colourPolicy(alone, {&interaction}),
+                                 colourPolicy(interaction, {&alone}), colourPolicy(difference)};
     const PolarGrid* grids[3] = {&alone, &interaction, &difference};
     for (int i = 0; i < 3; ++i) {
         if (i < extraTitles.size())

@@ -121,6 +121,8 @@ SceneData buildScene(const Study& study, Feedback& feedback)
         scene.liftingPoint = Rb * setup.liftingPoint + setup.boatPosition;
         for (const std::string& w : setup.warnings)
             scene.warnings << QString::fromStdString(w);
+        for (const std::string& w : setup.crane.warnings)
+            scene.craneWarnings << QString::fromStdString(w);
         feedback.progress(1.0);
     } catch (const CancelledError&) {
         throw;

@@ -25,6 +25,8 @@ struct SceneData {
     std::vector<HullObject> objects; ///< study frame (ship axes)
     std::optional<Eigen::Vector3d> craneTip, liftingPoint;
     QStringList warnings;
+    /// The crane placement's warnings (study/setup.h placeCrane), also among `warnings`.
+    QStringList craneWarnings;
     QString error; ///< non-empty: the study cannot be set up (missing file, overlap, ...)
 };
 
@@ -36,7 +38,7 @@ SceneData buildScene(const Study& study, Feedback& feedback);
 std::shared_ptr<StudyResults> runStudyPipeline(const Study& study, Feedback& feedback);
 
 /// Grids of a run in the chosen statistic ("RMS" or "significant"): parameter-major,
-/// alone, interaction, difference.
+/// alone, interaction, free_floating, difference.
 std::vector<PolarGrid> resultGrids(const StudyResults& results, bool significant);
 
 struct CellCurves {

@@ -6,7 +6,10 @@
 #include "base/paths.h"
 #include "base/units.h"
 #include "base/version.h"
+#include "motion/forward_speed.h"
+#include "ops/cell_flags.h"
 #include "ops/lar_parameters.h"
+#include "ops/limits.h"
 #include "study/pipeline.h"
 #include "study/results_io.h"
 #include "study/study.h"
@@ -30,12 +33,16 @@ const char* kUsage =
     "\n"
     "Runs a study end to end: panel-method solutions of the pair and of each vessel alone\n"
     "(from the cache when possible), motions, and the launch-and-recovery statistics over\n"
-    "speed x relative sea direction. Writes\n"
-    "  DIR/polar/<parameter>_<alone|interaction|difference>.csv  speed_kn,heading_deg,value\n"
-    "  DIR/polar/<parameter>_<config>.png and .svg                the polar plots\n"
-    "  DIR/summary.json  parameters, units, statistic, sea state, maxima and where, provenance\n"
-    "                    of every stage (panel solutions, motions, statistics, polar grids:\n"
-    "                    computed or from the cache)\n"
+    "speed x relative sea direction. Configurations: alone (no interaction, boat held by its\n"
+    "lines), interaction, free_floating (no interaction, no lines); difference = interaction\n"
+    "- alone. Writes\n"
+    "  DIR/polar/<parameter>_<configuration>.csv  speed_kn,heading_deg,value,flags\n"
+    "  DIR/polar/<parameter>_<configuration>.png and .svg   the polar plots\n"
+    "  DIR/polar/operability_<alone|interaction|free_floating>.csv|png|svg  every limit holds:\n"
+    "                    utilisation (largest value/limit), operable, governing limit, flags\n"
+    "  DIR/summary.json  parameters, units, statistic, sea state, maxima and where, flagged\n"
+    "                    cells with reasons, operability, crane placement, provenance of every\n"
+    "                    stage (panel solutions, motions, statistics, polar grids)\n"
     "Cache: --cache FILE, else $DAVIT_CACHE, else ~/.cache/davit/cache.sqlite.";
 
 json maximumOf(const PolarGrid& g)
@@ -74,6 +81,127 @@ json maximumOf(const PolarGrid& g)
         m["cells_over_limit"] = over;
     }
     return m;
+}
+
+json vec(const Eigen::Vector3d& v)
+{
+    return {v.x(), v.y(), v.z()};
+}
+
+double rounded(double v)
+{
+    return std::round(v * 1e6) / 1e6;
+}
+
+/// The flagged cells of a grid: counts per flag and every flagged cell with its reasons.
+json flagsOf(const PolarGrid& g)
+{
+    json f;
+    int flagged = 0;
+    json byFlag = json::object();
+    for (const CellFlagInfo& i : cellFlagInfos())
+        byFlag[i.name] = 0;
+    json cells = json::array();
+    for (long i = 0; i < g.values.rows(); ++i)
+        for (long j = 0; j < g.values.cols(); ++j) {
+            const std::uint16_t bits = g.flagsAt(i, j);
+            if (!bits)
+                continue;
+            ++flagged;
+            json names = json::array();
+            for (const CellFlagInfo& info : cellFlagInfos())
+                if (bits & static_cast<std::uint16_t>(info.flag)) {
+                    byFlag[info.name] = byFlag[info.name].get<int>() + 1;
+                    names.push_back(info.name);
+                }
+            cells.push_back(
+                {{"speed_kn", rounded(msToKnots(g.speeds[static_cast<std::size_t>(i)]))},
+                 {"heading_deg", rounded(radToDeg(g.headings[static_cast<std::size_t>(j)]))},
+                 {"flags", names},
+                 {"reasons", g.noteAt(i, j)}});
+        }
+    f["flagged_cells"] = flagged;
+    f["by_flag"] = byFlag;
+    f["cells"] = cells;
+    return f;
+}
+
+json craneOf(const StudySetup& s)
+{
+    const CranePlacement& c = s.crane;
+    json j;
+    j["tip_m"] = vec(c.tip);
+    j["lifting_point_m"] = vec(c.liftingPoint);
+    j["horizontal_offset_m"] = c.horizontalOffset;
+    j["over_the_lifting_point"] = c.horizontalOffset <= 0.05;
+    j["pinned"] = c.pinned;
+    j["side_served"] = c.sideServed;
+    j["within_reach"] = c.withinReach;
+    if (c.pedestal)
+        j["pedestal_m"] = vec(*c.pedestal);
+    if (std::isfinite(c.reachNeeded))
+        j["reach_needed_m"] = c.reachNeeded;
+    j["warnings"] = c.warnings;
+    return j;
+}
+
+json definitions()
+{
+    json d;
+    json configs = json::array();
+    for (Configuration c : kConfigurations)
+        configs.push_back({{"name", toString(c)}, {"title", configurationTitle(c)}});
+    configs.push_back({{"name", "difference"}, {"title", configurationTitle("difference")}});
+    d["configurations"] = configs;
+    json flags = json::array();
+    for (const CellFlagInfo& i : cellFlagInfos())
+        flags.push_back({{"name", i.name}, {"meaning", i.meaning}});
+    d["cell_flags"] = flags;
+    d["cell_flag_thresholds"] = {{"share_of_m0", kShareThreshold},
+                                 {"gap_band_share_of_m0", kGapDominance},
+                                 {"gap_amplification", kGapAmplification},
+                                 {"froude_number", kMaxValidFroudeNumber}};
+    return d;
+}
+
+/// polar/operability_<configuration>.csv|png|svg and their summary.
+json writeOperability(const StudyResults& r, const fs::path& dir, bool plots)
+{
+    const Study& st = r.setup.study;
+    const OperatorLimits limits = studyLimits(st);
+    std::vector<OperabilityMap> maps;
+    std::vector<PolarGrid> grids;
+    for (Configuration c : kConfigurations) {
+        maps.push_back(computeOperability(r.statistics, limits, c));
+        grids.push_back(maps.back().utilisationGrid(r.statistics.seaState, studyStatistic(st)));
+    }
+    json out = json::array();
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+        const std::string stem = "operability_" + grids[k].configuration;
+        writeOperabilityCsv(maps[k], grids[k], limits, dir / "polar" / (stem + ".csv"));
+        json files = json::array({"polar/" + stem + ".csv"});
+        if (plots)
+            for (const char* ext : {".png", ".svg"}) {
+                exportPolarPlot(grids[k], grids, dir / "polar" / (stem + ext));
+                files.push_back("polar/" + stem + ext);
+            }
+        json governing = json::object();
+        for (long i = 0; i < maps[k].governing.size(); ++i) {
+            const int p = maps[k].governing.data()[i];
+            if (p >= 0) {
+                const char* name = larParameters()[static_cast<std::size_t>(p)].name;
+                governing[name] = governing.value(name, 0) + 1;
+            }
+        }
+        out.push_back({{"configuration", grids[k].configuration},
+                       {"title", configurationTitle(grids[k].configuration)},
+                       {"statistic", grids[k].statistic},
+                       {"operable_fraction", maps[k].operableFraction},
+                       {"governing_cells", governing},
+                       {"flags", flagsOf(grids[k])},
+                       {"files", files}});
+    }
+    return out;
 }
 
 int runRun(Args& args)
@@ -115,17 +243,19 @@ int runRun(Args& args)
         "axis counter-clockwise; 0 following, 90 from starboard, 180 head seas, 270 from port. "
         "Speeds in knots. e^{i omega t}. Statistic of the response over the spectrum integrated "
         "over absolute wave frequency.";
-    summary["boat_position_m"] = {r.setup.boatPosition.x(), r.setup.boatPosition.y(),
-                                  r.setup.boatPosition.z()};
+    summary["boat_position_m"] = vec(r.setup.boatPosition);
+    summary["crane"] = craneOf(r.setup);
     summary["surface_point_below_crane_tip_m"] = {r.setup.surfacePointBelowP.x(),
                                                   r.setup.surfacePointBelowP.y()};
+    summary["gap_surface_point_m"] = {r.setup.gapSurfacePoint.x(), r.setup.gapSurfacePoint.y()};
+    summary["definitions"] = definitions();
     json params = json::array();
     int plots = 0;
     for (const PolarGrid& g : r.grids) {
         writePolarCsv(g, dir / "polar" / (polarFileStem(g) + ".csv"));
         if (!noPlots) {
             for (const char* ext : {".png", ".svg"})
-                exportPolarPlot(g, dir / "polar" / (polarFileStem(g) + ext));
+                exportPolarPlot(g, r.grids, dir / "polar" / (polarFileStem(g) + ext));
             plots += 2;
         }
         json p;
@@ -133,11 +263,16 @@ int runRun(Args& args)
         p["label"] = g.label;
         p["unit"] = g.unit;
         p["configuration"] = g.configuration;
+        p["configuration_title"] = configurationTitle(g.configuration);
         p["statistic"] = g.statistic;
         p["summary"] = maximumOf(g);
+        p["flags"] = flagsOf(g);
         params.push_back(p);
     }
     summary["parameters"] = params;
+    summary["operability"] = writeOperability(r, dir, !noPlots);
+    if (!noPlots)
+        plots += 2 * kConfigurationCount;
     json prov = json::array();
     for (const auto& p : r.provenance)
         prov.push_back({{"configuration", p.configuration},

@@ -4,6 +4,7 @@
 
 #ifdef DAVIT_CLI_HAVE_PLOT
 #include "polar_painter.h"
+#include "polar_policy.h"
 
 #include <QGuiApplication>
 
@@ -30,16 +31,19 @@ void ensureGuiApplication()
 }
 } // namespace
 
-void exportPolarPlot(const PolarGrid& grid, const std::filesystem::path& path)
+void exportPolarPlot(const PolarGrid& grid, const std::vector<PolarGrid>& run,
+                     const std::filesystem::path& path)
 {
     ensureGuiApplication();
     QString error;
-    if (!ui::exportPolar(grid, QString::fromStdString(path.string()), &error))
+    const ui::PolarPaintOptions options = ui::colourPolicy(grid, ui::colourPartners(grid, run));
+    if (!ui::exportPolar(grid, QString::fromStdString(path.string()), &error, options))
         throw FileError(path.string(), 0, "could not write the polar plot: " + error.toStdString(),
                         "check that the folder is writable");
 }
 #else
-void exportPolarPlot(const PolarGrid&, const std::filesystem::path& path)
+void exportPolarPlot(const PolarGrid&, const std::vector<PolarGrid>&,
+                     const std::filesystem::path& path)
 {
     throw InputError("this davit-cli was built without Qt, so it cannot draw plots", path.string(),
                      {}, "use --no-plots, or build with DAVIT_BUILD_GUI=ON");

@@ -5,10 +5,14 @@
 #include "ops/polar_grid.h"
 
 #include <filesystem>
+#include <vector>
 
 namespace davit::cli {
 
-/// Writes the plot; format from the extension (.png, .svg, .pdf). Throws FileError.
-void exportPolarPlot(const PolarGrid& grid, const std::filesystem::path& path);
+/// Writes the plot with the colour policy of ui/polar_policy.h (the GUI's): `partners` are the
+/// grids of the run that `grid` shares its colour range with (colourPartners). Format from the
+/// extension (.png, .svg, .pdf). Throws FileError.
+void exportPolarPlot(const PolarGrid& grid, const std::vector<PolarGrid>& run,
+                     const std::filesystem::path& path);
 
 } // namespace davit::cli

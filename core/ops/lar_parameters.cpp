@@ -51,7 +51,42 @@ LarParameter larParameterFromName(std::string_view name)
 
 const char* toString(Configuration c)
 {
-    return c == Configuration::Alone ? "alone" : "interaction";
+    switch (c) {
+    case Configuration::Alone: return "alone";
+    case Configuration::Interaction: return "interaction";
+    case Configuration::FreeFloating: return "free_floating";
+    }
+    return "?";
+}
+
+const char* configurationTitle(Configuration c)
+{
+    switch (c) {
+    case Configuration::Alone: return "no interaction (boat held by its lines)";
+    case Configuration::Interaction: return "with interaction (boat held by its lines)";
+    case Configuration::FreeFloating: return "no interaction, boat free-floating (no lines)";
+    }
+    return "?";
+}
+
+std::string configurationTitle(std::string_view name)
+{
+    for (Configuration c : kConfigurations)
+        if (name == toString(c))
+            return configurationTitle(c);
+    if (name == "difference")
+        return std::string("difference: with interaction − ") +
+               configurationTitle(Configuration::Alone);
+    return std::string(name);
+}
+
+Configuration configurationFromName(std::string_view name)
+{
+    for (Configuration c : kConfigurations)
+        if (name == toString(c))
+            return c;
+    throw InputError("unknown configuration", std::string(name),
+                     "alone, interaction or free_floating", "use one of the listed names");
 }
 
 } // namespace davit

@@ -6,6 +6,7 @@
 // roll in degrees, 1 otherwise).
 
 #include <array>
+#include <string>
 #include <string_view>
 
 namespace davit {
@@ -23,10 +24,17 @@ enum class LarParameter {
 };
 inline constexpr int kLarParameterCount = 9;
 
-/// "alone": each vessel from its single-body solution (no interaction);
-/// "interaction": both from the coupled two-body solution.
-enum class Configuration { Alone, Interaction };
-inline constexpr int kConfigurationCount = 2;
+/// How the two vessels are modelled (names fixed: they are used in file names):
+///   Alone        "alone": no hydrodynamic interaction, each vessel from its single-body panel
+///                solution, the boat still held relative to the ship by its alongside lines
+///                (motion/alongside.h) — "no interaction (boat held by its lines)";
+///   Interaction  "interaction": the coupled two-body solution, the same lines;
+///   FreeFloating "free_floating": no interaction and no lines: the boat floats free (only its own
+///                external restraints, e.g. helm), the ship alone.
+enum class Configuration { Alone, Interaction, FreeFloating };
+inline constexpr int kConfigurationCount = 3;
+inline constexpr std::array<Configuration, kConfigurationCount> kConfigurations = {
+    Configuration::Alone, Configuration::Interaction, Configuration::FreeFloating};
 
 struct LarParameterInfo {
     LarParameter id;
@@ -42,8 +50,16 @@ const std::array<LarParameterInfo, kLarParameterCount>& larParameters();
 const LarParameterInfo& larParameterInfo(LarParameter p);
 /// Throws InputError naming the unknown name and listing the valid ones.
 LarParameter larParameterFromName(std::string_view name);
-/// "alone" / "interaction".
+/// "alone" / "interaction" / "free_floating" (file names, CSV headers, summary.json).
 const char* toString(Configuration c);
+/// What the configuration is, for titles: "no interaction (boat held by its lines)", "with
+/// interaction (boat held by its lines)", "no interaction, boat free-floating (no lines)".
+const char* configurationTitle(Configuration c);
+/// The title of a configuration name of toString(), or of "difference" ("difference: with
+/// interaction − no interaction (boat held by its lines)"); other names are returned as given.
+std::string configurationTitle(std::string_view name);
+/// The configuration of a name of toString(); throws InputError listing the valid names.
+Configuration configurationFromName(std::string_view name);
 
 inline int index(LarParameter p)
 {

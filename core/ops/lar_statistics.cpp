@@ -154,6 +154,18 @@ PolarGrid larPolarGrid(const LarStatistics& stats, LarParameter p, Configuration
     g.headings = stats.headings;
     g.values = stats.rmsOf(c, p) * (info.edgeScale * fromRms(statistic, 1.0));
     g.limit = limits ? limits->edgeLimit(p, statistic) : 0.0;
+    const CellDoubtGrid& d = stats.doubts[index(c)][index(p)];
+    if (d.nSpeeds == g.values.rows() && d.nHeadings == g.values.cols() && !d.cells.empty()) {
+        g.flags.reserve(d.cells.size());
+        g.notes.reserve(d.cells.size());
+        for (const CellDoubt& cell : d.cells) {
+            g.flags.push_back(cell.flags);
+            std::string note;
+            for (const std::string& r : cellDoubtReasons(cell))
+                note += (note.empty() ? "" : "; ") + r;
+            g.notes.push_back(std::move(note));
+        }
+    }
     return g;
 }
 
@@ -173,6 +185,22 @@ PolarGrid differenceGrid(const PolarGrid& interaction, const PolarGrid& alone)
     d.label = interaction.label + " (interaction − alone)";
     d.values = interaction.values - alone.values;
     d.limit = 0.0;
+    if (interaction.flags.size() == alone.flags.size() &&
+        interaction.notes.size() == alone.notes.size()) {
+        for (std::size_t k = 0; k < d.flags.size(); ++k)
+            d.flags[k] = static_cast<std::uint16_t>(interaction.flags[k] | alone.flags[k]);
+        for (std::size_t k = 0; k < d.notes.size(); ++k) {
+            std::string n;
+            if (!interaction.notes[k].empty())
+                n = "interaction: " + interaction.notes[k];
+            if (!alone.notes[k].empty())
+                n += (n.empty() ? "" : "; ") + std::string("alone: ") + alone.notes[k];
+            d.notes[k] = std::move(n);
+        }
+    } else {
+        d.flags.clear();
+        d.notes.clear();
+    }
     return d;
 }
 
@@ -180,14 +208,17 @@ std::vector<PolarGrid> allLarPolarGrids(const LarStatistics& stats, Statistic st
                                         const OperatorLimits* limits)
 {
     std::vector<PolarGrid> out;
-    out.reserve(3 * kLarParameterCount);
+    out.reserve(4 * kLarParameterCount);
     for (const LarParameterInfo& info : larParameters()) {
         PolarGrid alone = larPolarGrid(stats, info.id, Configuration::Alone, statistic, limits);
         PolarGrid inter =
             larPolarGrid(stats, info.id, Configuration::Interaction, statistic, limits);
+        PolarGrid free =
+            larPolarGrid(stats, info.id, Configuration::FreeFloating, statistic, limits);
         PolarGrid diff = differenceGrid(inter, alone);
         out.push_back(std::move(alone));
         out.push_back(std::move(inter));
+        out.push_back(std::move(free));
         out.push_back(std::move(diff));
     }
     return out;

@@ -14,6 +14,7 @@
 // statistic "RMS" or "significant" (= 2 RMS), configuration "alone", "interaction" or
 // "difference" (interaction − alone, same statistic and unit).
 
+#include "ops/cell_flags.h"
 #include "ops/lar_parameters.h"
 #include "ops/lar_transfer.h"
 #include "ops/polar_grid.h"
@@ -61,6 +62,9 @@ struct LarStatistics {
     double waveEnergyCoverage = 0.0;
     std::array<std::array<Eigen::MatrixXd, kLarParameterCount>, kConfigurationCount> rms;
     std::array<std::array<Eigen::MatrixXd, kLarParameterCount>, kConfigurationCount> tz; ///< s
+    /// Flags with reasons per cell (ops/cell_flags.h computeCellDoubts); empty grids when not
+    /// computed.
+    std::array<std::array<CellDoubtGrid, kLarParameterCount>, kConfigurationCount> doubts;
 
     const Eigen::MatrixXd& rmsOf(Configuration c, LarParameter p) const
     {
@@ -76,10 +80,10 @@ LarStatistics computeLarStatistics(const LarTransferFunctions& tf, const SeaCond
 /// One polar grid (edge units, `statistic`); limit from `limits` when given (0 if disabled).
 PolarGrid larPolarGrid(const LarStatistics& stats, LarParameter p, Configuration c,
                        Statistic statistic, const OperatorLimits* limits = nullptr);
-/// interaction − alone; same parameter, unit, statistic, sea state and grid. Limit 0 (none).
-/// Throws InputError when the two grids do not match.
+/// interaction − alone; same parameter, unit, statistic, sea state and grid. Limit 0 (none);
+/// flags the union of both, notes of both. Throws InputError when the two grids do not match.
 PolarGrid differenceGrid(const PolarGrid& interaction, const PolarGrid& alone);
-/// All 9 parameters x (alone, interaction, difference), parameter-major.
+/// All 9 parameters x (alone, interaction, free, difference), parameter-major.
 std::vector<PolarGrid> allLarPolarGrids(const LarStatistics& stats, Statistic statistic,
                                         const OperatorLimits* limits = nullptr);
 

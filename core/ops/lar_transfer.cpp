@@ -102,6 +102,10 @@ void LarInput::validate() const
                           std::to_string(m.surfaceElevationAtP.size()),
                       std::to_string(nCells()) + " (speeds x headings x frequencies)",
                       "call LarInput::allocate() and fill every cell");
+        DAVIT_REQUIRE(m.flags.empty() || m.flags.size() == nCells(),
+                      "motion flags of '" + name + "' have the wrong size",
+                      std::to_string(m.flags.size()), std::to_string(nCells()) + " or 0",
+                      "one entry per cell");
     }
 }
 
@@ -148,6 +152,7 @@ LarTransferFunctions computeLarTransferFunctions(const LarInput& in)
             v[index(LarParameter::BoatRoll)][i] = cb * m.boat[i][3] + sb * m.boat[i][4];
             v[index(LarParameter::ShipRoll)][i] = cs * m.ship[i][3] + ss * m.ship[i][4];
         }
+        tf.motionFlags[c] = m.flags.empty() ? std::vector<std::uint8_t>(n, 0) : m.flags;
         for (int p = 0; p < kLarParameterCount; ++p) {
             tf.absH2[c][p].resize(n);
             for (std::size_t i = 0; i < n; ++i)

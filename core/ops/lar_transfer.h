@@ -45,6 +45,7 @@
 
 #include <array>
 #include <complex>
+#include <cstdint>
 #include <vector>
 
 namespace davit {
@@ -75,6 +76,8 @@ struct LarMotionSet {
     std::vector<Vector6cd> ship;
     std::vector<Vector6cd> boat;
     std::vector<Complex> surfaceElevationAtP;
+    /// MotionFlag bits per cell (ops/cell_flags.h); empty = no doubts recorded.
+    std::vector<std::uint8_t> flags;
 };
 
 struct LarInput {
@@ -117,6 +120,9 @@ struct LarTransferFunctions {
     std::vector<double> omegaE; ///< per cell, rad/s
     std::array<std::array<std::vector<Complex>, kLarParameterCount>, kConfigurationCount> values;
     std::array<std::array<std::vector<double>, kLarParameterCount>, kConfigurationCount> absH2;
+    /// MotionFlag bits per cell and configuration (copied from LarMotionSet::flags; zeros when
+    /// none were recorded).
+    std::array<std::vector<std::uint8_t>, kConfigurationCount> motionFlags;
 
     int nSpeeds() const { return static_cast<int>(speeds.size()); }
     int nHeadings() const { return static_cast<int>(headings.size()); }

@@ -119,22 +119,43 @@ OperabilityMap computeOperability(const LarStatistics& st, const OperatorLimits&
     }
     const double n = double(ns) * nh;
     m.operableFraction = n > 0 ? m.operable.cast<double>().sum() / n : 0.0;
+    // The governing parameter's flags: the doubts about the value that decides the cell.
+    const auto& doubts = st.doubts[index(configuration)];
+    if (!doubts[0].cells.empty()) {
+        m.flags.assign(static_cast<std::size_t>(ns) * nh, 0);
+        m.notes.assign(m.flags.size(), std::string());
+        for (int s = 0; s < ns; ++s)
+            for (int h = 0; h < nh; ++h) {
+                const int p = m.governing(s, h);
+                if (p < 0 || doubts[static_cast<std::size_t>(p)].cells.empty())
+                    continue;
+                const CellDoubt& d = doubts[static_cast<std::size_t>(p)].at(s, h);
+                const auto k = static_cast<std::size_t>(s) * nh + h;
+                m.flags[k] = d.flags;
+                for (const std::string& r : cellDoubtReasons(d))
+                    m.notes[k] += (m.notes[k].empty() ? std::string(larParameters()[p].name) + ": "
+                                                      : std::string("; ")) +
+                                  r;
+            }
+    }
     return m;
 }
 
-PolarGrid OperabilityMap::utilisationGrid(const std::string& seaState) const
+PolarGrid OperabilityMap::utilisationGrid(const std::string& seaState, Statistic statistic) const
 {
     PolarGrid g;
     g.parameter = "operability_utilisation";
     g.label = "Largest value / limit over all limits (<= 1: operable)";
     g.unit = "value/limit";
-    g.statistic = "RMS";
+    g.statistic = statistic == Statistic::Rms ? "RMS" : "significant";
     g.configuration = toString(configuration);
     g.seaState = seaState;
     g.speeds = speeds;
     g.headings = headings;
     g.values = utilisation;
     g.limit = 1.0;
+    g.flags = flags;
+    g.notes = notes;
     return g;
 }
 

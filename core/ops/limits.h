@@ -31,6 +31,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -83,10 +84,16 @@ struct OperabilityMap {
     Eigen::MatrixXi governing;
     /// Operable cells / all cells (each speed x heading cell counts once).
     double operableFraction = 0.0;
+    /// Per cell (iSpeed·nHeadings + iHeading): the cell flags of the governing parameter
+    /// (ops/cell_flags.h) and their reasons prefixed by its name; empty when the statistics
+    /// carry no flags.
+    std::vector<std::uint16_t> flags;
+    std::vector<std::string> notes;
 
     /// The utilisation as a PolarGrid (parameter "operability_utilisation", unit "value/limit",
-    /// limit 1: the contour at 1 is the operability boundary).
-    PolarGrid utilisationGrid(const std::string& seaState) const;
+    /// limit 1: the contour at 1 is the operability boundary), labelled with `statistic`, the
+    /// statistic of the values the limits were compared in (the ratio is the same in both).
+    PolarGrid utilisationGrid(const std::string& seaState, Statistic statistic) const;
 };
 
 OperabilityMap computeOperability(const LarStatistics& statistics, const OperatorLimits& limits,

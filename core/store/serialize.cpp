@@ -2,6 +2,7 @@
 
 #include "base/error.h"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -17,13 +18,13 @@ constexpr std::uint16_t kFrequencyVersion = 3; // 3: encounter-frequency scatter
 constexpr std::string_view kRunMagic = "DHR1";
 constexpr std::uint16_t kRunVersion = 3; // 3: K = 0 scattering set
 constexpr std::string_view kMotionMagic = "DMC1";
-constexpr std::uint16_t kMotionVersion = 1;
+constexpr std::uint16_t kMotionVersion = 2; // 2: MotionFlag bits per cell (v1: none)
 constexpr std::string_view kStatisticsMagic = "DLS1";
-constexpr std::uint16_t kStatisticsVersion = 1;
+constexpr std::uint16_t kStatisticsVersion = 2; // 2: cell doubts (flags and their numbers)
 constexpr std::string_view kPolarMagic = "DPG1";
-constexpr std::uint16_t kPolarVersion = 1;
+constexpr std::uint16_t kPolarVersion = 2; // 2: cell flags and notes
 constexpr std::string_view kPolarSetMagic = "DPS1";
-constexpr std::uint16_t kPolarSetVersion = 1;
+constexpr std::uint16_t kPolarSetVersion = 2; // 2: grids of kPolarVersion 2
 // A matrix dimension above this is not a Davit result (guards allocation on a damaged blob).
 constexpr std::uint32_t kMaxDimension = 1u << 24;
 
@@ -524,13 +525,32 @@ Bytes encodeMotionCells(const MotionCells& m)
     w.matrix(xi);
     w.matrix(Eigen::MatrixXcd(Eigen::Map<const Eigen::VectorXcd>(
         m.elevation.data(), static_cast<Eigen::Index>(m.elevation.size()))));
+    DAVIT_REQUIRE(m.flags.empty() || m.flags.size() == m.nCells(),
+                  "motion flags do not match their grid", std::to_string(m.flags.size()),
+                  std::to_string(m.nCells()) + " or 0", "one entry per cell");
+    w.u64(m.flags.size());
+    w.raw(m.flags.data(), m.flags.size());
+    DAVIT_REQUIRE(m.probeXi.size() == m.nProbeCells() && m.probeElevation.size() == m.nProbeCells(),
+                  "motion probes do not match their grid", std::to_string(m.probeXi.size()),
+                  std::to_string(m.nProbeCells()), "one entry per probe cell");
+    w.doubles(m.probeOmegas);
+    Eigen::MatrixXcd px(m.nModes, static_cast<Eigen::Index>(m.nProbeCells()));
+    for (std::size_t c = 0; c < m.nProbeCells(); ++c) {
+        DAVIT_REQUIRE(m.probeXi[c].size() == m.nModes, "a motion vector has the wrong size",
+                      std::to_string(m.probeXi[c].size()), std::to_string(m.nModes),
+                      "one entry per mode");
+        px.col(static_cast<Eigen::Index>(c)) = m.probeXi[c];
+    }
+    w.matrix(px);
+    w.matrix(Eigen::MatrixXcd(Eigen::Map<const Eigen::VectorXcd>(
+        m.probeElevation.data(), static_cast<Eigen::Index>(m.probeElevation.size()))));
     return w.take();
 }
 
 MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what)
 {
     ByteReader r(bytes, what);
-    r.header(kMotionMagic, kMotionVersion);
+    const std::uint16_t version = r.header(kMotionMagic, kMotionVersion);
     MotionCells m;
     m.speeds = r.doubles();
     m.headings = r.doubles();
@@ -538,8 +558,20 @@ MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what)
     m.nModes = static_cast<int>(r.u32());
     const Eigen::MatrixXcd xi = r.complexMatrix();
     const Eigen::MatrixXcd eta = r.complexMatrix();
+    Eigen::MatrixXcd px, pe;
+    if (version >= 2) {
+        m.flags.resize(static_cast<std::size_t>(r.count(1)));
+        for (auto& f : m.flags)
+            f = r.u8();
+        m.probeOmegas = r.doubles();
+        px = r.complexMatrix();
+        pe = r.complexMatrix();
+    }
     r.expectEnd();
     const auto n = static_cast<Eigen::Index>(m.nCells());
+    if (!m.flags.empty() && m.flags.size() != m.nCells())
+        damaged(what, "motion flags of another grid", std::to_string(m.flags.size()),
+                std::to_string(m.nCells()));
     if (xi.rows() != m.nModes || xi.cols() != n || eta.rows() != n || eta.cols() != 1)
         throw InputError("the cache entry " + what + " does not match its grid",
                          std::to_string(xi.rows()) + " x " + std::to_string(xi.cols()),
@@ -551,10 +583,79 @@ MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what)
         m.xi[static_cast<std::size_t>(c)] = xi.col(c);
         m.elevation[static_cast<std::size_t>(c)] = eta(c, 0);
     }
+    const auto np = static_cast<Eigen::Index>(m.nProbeCells());
+    if (version >= 2) {
+        if (px.rows() != (np > 0 ? m.nModes : px.rows()) || px.cols() != np || pe.rows() != np ||
+            (np > 0 && pe.cols() != 1))
+            damaged(what, "motion probes of another grid",
+                    std::to_string(px.rows()) + " x " + std::to_string(px.cols()),
+                    std::to_string(m.nModes) + " x " + std::to_string(np));
+        m.probeXi.resize(m.nProbeCells());
+        m.probeElevation.resize(m.nProbeCells());
+        for (Eigen::Index c = 0; c < np; ++c) {
+            m.probeXi[static_cast<std::size_t>(c)] = px.col(c);
+            m.probeElevation[static_cast<std::size_t>(c)] = pe(c, 0);
+        }
+    }
     return m;
 }
 
 // ---- statistics -----------------------------------------------------------------------------
+
+namespace {
+/// The numbers of a CellDoubt, in a fixed order (flags first, as a double: exact below 2^53).
+constexpr int kDoubtFields = 10;
+std::array<double*, kDoubtFields - 1> doubtNumbers(CellDoubt& d)
+{
+    return {&d.shareAboveGrid, &d.shareBelowGrid, &d.shareWaveFrequencyDiffraction,
+            &d.shareRestraint, &d.shareGapBand,   &d.truncatedShare,
+            &d.froude,         &d.rollAmplitude,  &d.rollLimit};
+}
+
+/// A doubt grid as its shape and a kDoubtFields x nCells matrix (no cells: an empty grid).
+void writeDoubts(ByteWriter& w, const CellDoubtGrid& g)
+{
+    w.u32(static_cast<std::uint32_t>(g.nSpeeds));
+    w.u32(static_cast<std::uint32_t>(g.nHeadings));
+    Eigen::MatrixXd m(kDoubtFields, static_cast<Eigen::Index>(g.cells.size()));
+    for (std::size_t k = 0; k < g.cells.size(); ++k) {
+        CellDoubt d = g.cells[k];
+        const auto c = static_cast<Eigen::Index>(k);
+        m(0, c) = d.flags;
+        int row = 1;
+        for (double* v : doubtNumbers(d))
+            m(row++, c) = *v;
+    }
+    w.matrix(m);
+}
+
+CellDoubtGrid readDoubts(ByteReader& r, Eigen::Index ns, Eigen::Index nh, const std::string& what)
+{
+    CellDoubtGrid g;
+    g.nSpeeds = static_cast<int>(r.u32());
+    g.nHeadings = static_cast<int>(r.u32());
+    const Eigen::MatrixXd m = r.matrix();
+    if (m.cols() == 0)
+        return CellDoubtGrid{};
+    if (g.nSpeeds != ns || g.nHeadings != nh)
+        damaged(what, "cell flags of another grid",
+                std::to_string(g.nSpeeds) + " x " + std::to_string(g.nHeadings),
+                std::to_string(ns) + " x " + std::to_string(nh));
+    requireShape(m, kDoubtFields, ns * nh, "the cell flags", what);
+    g.cells.resize(static_cast<std::size_t>(ns * nh));
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+        CellDoubt& d = g.cells[static_cast<std::size_t>(c)];
+        const double f = m(0, c);
+        if (!(f >= 0.0 && f <= 65535.0 && f == std::floor(f)))
+            damaged(what, "a cell flag word out of range", std::to_string(f), "0 .. 65535");
+        d.flags = static_cast<std::uint16_t>(f);
+        int row = 1;
+        for (double* v : doubtNumbers(d))
+            *v = m(row++, c);
+    }
+    return g;
+}
+} // namespace
 
 Bytes encodeLarStatistics(const LarStatistics& s)
 {
@@ -570,6 +671,7 @@ Bytes encodeLarStatistics(const LarStatistics& s)
         for (int p = 0; p < kLarParameterCount; ++p) {
             w.matrix(s.rms[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)]);
             w.matrix(s.tz[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)]);
+            writeDoubts(w, s.doubts[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)]);
         }
     return w.take();
 }
@@ -577,7 +679,7 @@ Bytes encodeLarStatistics(const LarStatistics& s)
 LarStatistics decodeLarStatistics(const Bytes& bytes, const std::string& what)
 {
     ByteReader r(bytes, what);
-    r.header(kStatisticsMagic, kStatisticsVersion);
+    const std::uint16_t version = r.header(kStatisticsMagic, kStatisticsVersion);
     LarStatistics s;
     s.speeds = r.doubles();
     s.headings = r.doubles();
@@ -601,6 +703,9 @@ LarStatistics decodeLarStatistics(const Bytes& bytes, const std::string& what)
             tz = r.matrix();
             requireShape(rms, ns, nh, "an RMS matrix", what);
             requireShape(tz, ns, nh, "a Tz matrix", what);
+            if (version >= 2)
+                s.doubts[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)] =
+                    readDoubts(r, ns, nh, what);
         }
     r.expectEnd();
     return s;
@@ -618,9 +723,13 @@ void writeGrid(ByteWriter& w, const PolarGrid& g)
     w.doubles(g.headings);
     w.matrix(g.values);
     w.f64(g.limit);
+    w.u64(g.flags.size());
+    for (std::uint16_t f : g.flags)
+        w.u16(f);
+    w.strings(g.notes);
 }
 
-PolarGrid readGrid(ByteReader& r, const std::string& what)
+PolarGrid readGrid(ByteReader& r, const std::string& what, std::uint16_t version)
 {
     PolarGrid g;
     for (std::string* s :
@@ -632,6 +741,16 @@ PolarGrid readGrid(ByteReader& r, const std::string& what)
     g.limit = r.f64();
     requireShape(g.values, static_cast<Eigen::Index>(g.speeds.size()),
                  static_cast<Eigen::Index>(g.headings.size()), "a polar grid", what);
+    if (version >= 2) {
+        g.flags.resize(static_cast<std::size_t>(r.count(2)));
+        for (auto& f : g.flags)
+            f = r.u16();
+        g.notes = r.strings();
+        const auto n = static_cast<std::size_t>(g.values.size());
+        if ((!g.flags.empty() && g.flags.size() != n) || (!g.notes.empty() && g.notes.size() != n))
+            damaged(what, "cell flags of another grid", std::to_string(g.flags.size()),
+                    std::to_string(n));
+    }
     return g;
 }
 } // namespace
@@ -647,8 +766,8 @@ Bytes encodePolarGrid(const PolarGrid& g)
 PolarGrid decodePolarGrid(const Bytes& bytes, const std::string& what)
 {
     ByteReader r(bytes, what);
-    r.header(kPolarMagic, kPolarVersion);
-    PolarGrid g = readGrid(r, what);
+    const std::uint16_t version = r.header(kPolarMagic, kPolarVersion);
+    PolarGrid g = readGrid(r, what, version);
     r.expectEnd();
     return g;
 }
@@ -666,11 +785,11 @@ Bytes encodePolarGrids(const std::vector<PolarGrid>& grids)
 std::vector<PolarGrid> decodePolarGrids(const Bytes& bytes, const std::string& what)
 {
     ByteReader r(bytes, what);
-    r.header(kPolarSetMagic, kPolarSetVersion);
+    const std::uint16_t version = r.header(kPolarSetMagic, kPolarSetVersion);
     // A grid has at least six strings, two lists, a matrix shape and the limit: 80 bytes.
     std::vector<PolarGrid> grids(static_cast<std::size_t>(r.count(80)));
     for (PolarGrid& g : grids)
-        g = readGrid(r, what);
+        g = readGrid(r, what, version);
     r.expectEnd();
     return grids;
 }

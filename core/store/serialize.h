@@ -5,8 +5,9 @@
 // Every blob starts with a 4-byte magic and a uint16 format version; a reader that meets a
 // truncated or foreign blob throws InputError instead of reading past the end.
 // Every cache blob format of Davit is here (one set of encoding helpers): hydro frequency rows
-// and run data (DHF1, DHR1), motion results (DMC1), stage-2 statistics (DLS1), polar grids
-// (DPG1) and sets of polar grids (DPS1).
+// and run data (DHF1, DHR1), motion results (DMC1, format 2 with motion flags), stage-2
+// statistics (DLS1, format 2 with cell doubts), polar grids (DPG1, format 2 with cell flags and
+// notes) and sets of polar grids (DPS1). Older formats are still read (the new parts empty).
 
 #include "hydro/hydro_result.h"
 #include "ops/lar_statistics.h"
@@ -103,17 +104,26 @@ struct MotionCells {
     /// the configuration has no field point).
     std::vector<Eigen::VectorXcd> xi;
     std::vector<std::complex<double>> elevation;
+    /// MotionFlag bits per cell (ops/cell_flags.h); empty in format 1 blobs.
+    std::vector<std::uint8_t> flags;
+    /// Format 2: the motions and η at the tail probe frequencies above the grid, per
+    /// (is * nh + ih) * nProbes + k (empty in format 1 blobs).
+    std::vector<double> probeOmegas;
+    std::vector<Eigen::VectorXcd> probeXi;
+    std::vector<std::complex<double>> probeElevation;
+    std::size_t nProbeCells() const { return speeds.size() * headings.size() * probeOmegas.size(); }
     std::size_t nCells() const { return speeds.size() * headings.size() * omegas.size(); }
 };
 Bytes encodeMotionCells(const MotionCells& cells);
 /// Throws InputError when the blob is damaged or its sizes do not match its grid.
 MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what);
 
-/// Stage-2 statistics (ops/lar_statistics.h): grids, sea state, coverage, RMS and Tz matrices.
+/// Stage-2 statistics (ops/lar_statistics.h): grids, sea state, coverage, RMS and Tz matrices,
+/// and (format 2) the cell doubts of every configuration and parameter.
 Bytes encodeLarStatistics(const LarStatistics& statistics);
 LarStatistics decodeLarStatistics(const Bytes& bytes, const std::string& what);
 
-/// One polar grid.
+/// One polar grid (format 2: with its cell flags and notes).
 Bytes encodePolarGrid(const PolarGrid& grid);
 PolarGrid decodePolarGrid(const Bytes& bytes, const std::string& what);
 /// A list of polar grids (the grids of a study run), in order.

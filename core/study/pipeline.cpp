@@ -5,13 +5,13 @@
 #include "base/units.h"
 #include "base/version.h"
 #include "hydro/bem/placement.h"
-#include "motion/alongside.h"
-#include "motion/vessel_model.h"
+#include "ops/cell_flags.h"
 #include "ops/limits.h"
 #include "store/cache.h"
 #include "store/content_hash.h"
 #include "store/serialize.h"
 #include "store/sqlite_db.h"
+#include "study/study_motions.h"
 
 #include <Eigen/Geometry>
 
@@ -47,231 +47,6 @@ std::string solverVersion()
 {
     return std::string("davit-bem/") + kVersion + "/r" + std::to_string(kPanelMethodRevision);
 }
-
-StudyVessel loadVessel(const std::filesystem::path& file, double rho, double g)
-{
-    StudyVessel v;
-    v.vessel = readVessel(file);
-    v.prepared = prepareVessel(v.vessel, rho, g);
-    for (const auto& w : v.prepared.warnings)
-        logWarning(v.vessel.name + ": " + w);
-    return v;
-}
-
-/// Waterline segments (z = 0 edges of wet panels) of a mesh after a transform to the study
-/// frame.
-struct Segment {
-    Eigen::Vector2d a, b;
-};
-std::vector<Segment> waterlineSegments(const PanelMesh& mesh, const Eigen::Matrix3d& R,
-                                       const Eigen::Vector3d& t)
-{
-    std::vector<Segment> segs;
-    const auto [lo, hi] = mesh.bounds();
-    const double tol = 1e-7 * std::max(1.0, (hi - lo).norm());
-    for (int i = 0; i < mesh.nPanels(); ++i) {
-        const Panel& p = mesh.panel(i);
-        if (p.kind != PanelKind::WetHull)
-            continue;
-        const int n = p.nVertices();
-        for (int k = 0; k < n; ++k) {
-            const Eigen::Vector3d& a = mesh.vertex(p.vertices[static_cast<std::size_t>(k)]);
-            const Eigen::Vector3d& b =
-                mesh.vertex(p.vertices[static_cast<std::size_t>((k + 1) % n)]);
-            if (std::abs(a.z()) <= tol && std::abs(b.z()) <= tol) {
-                const Eigen::Vector3d A = R * a + t, B = R * b + t;
-                segs.push_back({A.head<2>(), B.head<2>()});
-            }
-        }
-    }
-    return segs;
-}
-
-/// Extreme y of the waterline at station x (min for starboard, max for port); nullopt when the
-/// waterline does not reach x.
-std::optional<double> sideAt(const std::vector<Segment>& segs, double x, bool starboard)
-{
-    std::optional<double> best;
-    for (const Segment& s : segs) {
-        const double x0 = std::min(s.a.x(), s.b.x()), x1 = std::max(s.a.x(), s.b.x());
-        if (x < x0 || x > x1)
-            continue;
-        double y;
-        if (x1 - x0 < 1e-12)
-            y = starboard ? std::min(s.a.y(), s.b.y()) : std::max(s.a.y(), s.b.y());
-        else
-            y = s.a.y() + (s.b.y() - s.a.y()) * (x - s.a.x()) / (s.b.x() - s.a.x());
-        if (!best || (starboard ? y < *best : y > *best))
-            best = y;
-    }
-    return best;
-}
-
-/// Is (x, y) inside the closed waterline given as segments (crossing number)?
-bool insideWaterline(const std::vector<Segment>& segs, const Eigen::Vector2d& q)
-{
-    int crossings = 0;
-    for (const Segment& s : segs) {
-        if ((s.a.y() > q.y()) != (s.b.y() > q.y())) {
-            const double x =
-                s.a.x() + (q.y() - s.a.y()) * (s.b.x() - s.a.x()) / (s.b.y() - s.a.y());
-            if (x > q.x())
-                ++crossings;
-        }
-    }
-    return crossings % 2 == 1;
-}
-
-Eigen::Matrix3d rotZ(double yaw)
-{
-    return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();
-}
-
-HydroBody makeBody(const StudyVessel& v, const Eigen::Vector3d& position, double yaw, bool lids)
-{
-    HydroBody b;
-    b.name = v.vessel.name;
-    b.mesh = lids ? v.prepared.bem : v.prepared.bem.select({PanelKind::WetHull});
-    b.position = position;
-    b.yaw = yaw;
-    return b;
-}
-
-} // namespace
-
-PanelMesh StudyVessel::display() const
-{
-    PanelMesh m = prepared.bem;
-    m.append(prepared.dry);
-    m.name = vessel.name;
-    return m;
-}
-
-std::vector<double> hydroFrequencyGrid(const Study& s)
-{
-    // Uniform grid k·Δω up to the larger of the highest encounter frequency and the highest
-    // wave frequency; the motion module interpolates A, B at ω_e and F at ω on it.
-    const double step = s.hydro.omegaEStep;
-    const double top = std::max(s.hydro.omegaEMax, s.omegas.back());
-    std::vector<double> w;
-    const int n = static_cast<int>(std::ceil(top / step - 1e-9));
-    for (int k = 1; k <= n; ++k)
-        w.push_back(std::round(k * step * 1e9) / 1e9);
-    return w;
-}
-
-std::vector<HydroBody> StudySetup::pairBodies() const
-{
-    return {makeBody(ship, Eigen::Vector3d::Zero(), 0.0, study.hydro.lids),
-            makeBody(boat, boatPosition, boatYaw, study.hydro.lids)};
-}
-std::vector<HydroBody> StudySetup::shipBodies() const
-{
-    return {makeBody(ship, Eigen::Vector3d::Zero(), 0.0, study.hydro.lids)};
-}
-std::vector<HydroBody> StudySetup::boatBodies() const
-{
-    return {makeBody(boat, boatPosition, boatYaw, study.hydro.lids)};
-}
-
-HydroOptions StudySetup::hydroOptions(bool withFieldPoint, bool pair) const
-{
-    HydroOptions o;
-    o.omegas = hydroOmegas;
-    o.headings = study.headings;
-    o.rho = study.rho;
-    o.g = study.g;
-    o.useLids = study.hydro.lids;
-    o.useSymmetry = true;
-    o.computeLimits = true;
-    o.gapDamping = pair ? study.hydro.gapDamping : 0.0;
-    if (withFieldPoint)
-        o.fieldPoints = {surfacePointBelowP};
-    if (scattering)
-        useScatteringPlan(o, scattering);
-    return o;
-}
-
-StudySetup prepareStudy(const Study& study)
-{
-    study.validate();
-    StudySetup s;
-    s.study = study;
-    s.ship = loadVessel(study.ship, study.rho, study.g);
-    s.boat = loadVessel(study.boat, study.rho, study.g);
-    s.craneTip = s.ship.vessel.point("crane_tip");
-    s.liftingPoint = s.boat.vessel.point("lifting_point");
-
-    // Placement: boat reference x = crane tip x + offset; y such that the smallest lateral
-    // distance between the two waterlines, over the boat's waterline stations, is the gap.
-    const bool starboard = study.placement.side == BoatSide::Starboard;
-    s.boatYaw = study.placement.yaw;
-    const double xBoat = s.craneTip.x() + study.placement.longitudinalOffset;
-    const auto shipWl = waterlineSegments(s.ship.prepared.bem, Eigen::Matrix3d::Identity(),
-                                          Eigen::Vector3d::Zero());
-    const auto boatWl =
-        waterlineSegments(s.boat.prepared.bem, rotZ(s.boatYaw), Eigen::Vector3d::Zero());
-    DAVIT_REQUIRE(!shipWl.empty() && !boatWl.empty(), "a hull has no waterline", {}, {},
-                  "check the drafts: each hull must cross the calm waterline");
-    std::optional<double> yBoat;
-    for (const Segment& seg : boatWl)
-        for (const Eigen::Vector2d& q : {seg.a, seg.b}) {
-            const auto side = sideAt(shipWl, xBoat + q.x(), starboard);
-            if (!side)
-                continue;
-            // starboard: boat point y_b + q.y <= side - gap  ->  y_b <= side - gap - q.y
-            const double c = starboard ? *side - study.placement.gap - q.y()
-                                       : *side + study.placement.gap - q.y();
-            if (!yBoat || (starboard ? c < *yBoat : c > *yBoat))
-                yBoat = c;
-        }
-    DAVIT_REQUIRE(yBoat.has_value(), "the boat is not alongside the ship",
-                  "boat at x = " + std::to_string(xBoat) + " m", "within the ship's length",
-                  "reduce placement.longitudinal_offset_m");
-    s.boatPosition = Eigen::Vector3d(xBoat, *yBoat, 0.0);
-
-    // The free surface below P: P's (x, y); if a waterplane covers it there (the boat under the
-    // crane), the nearest free surface is the gap between the hulls at that station.
-    Eigen::Vector2d below = s.craneTip.head<2>();
-    const auto boatWlStudy =
-        waterlineSegments(s.boat.prepared.bem, rotZ(s.boatYaw), s.boatPosition);
-    if (insideWaterline(shipWl, below))
-        throw InputError("the crane tip is above the ship's own waterplane",
-                         "y = " + std::to_string(below.y()) + " m", "outboard of the ship's side",
-                         "move the crane_tip point outboard");
-    if (insideWaterline(boatWlStudy, below)) {
-        const auto side = sideAt(shipWl, below.x(), starboard);
-        const auto boatSide = sideAt(boatWlStudy, below.x(), !starboard);
-        if (side && boatSide) {
-            below.y() = 0.5 * (*side + *boatSide);
-            s.warnings.push_back("the point below the crane tip lies inside the boat's waterplane;"
-                                 " the free surface for parameter 2 is taken in the gap at y = " +
-                                 std::to_string(below.y()) + " m");
-        }
-    }
-    s.surfacePointBelowP = Eigen::Vector3d(below.x(), below.y(), 0.0);
-    s.hydroOmegas = hydroFrequencyGrid(study);
-    s.scattering = std::make_shared<const ScatteringPlan>(
-        planScattering(s.hydroOmegas, study.headings, study.omegas,
-                       *std::max_element(study.speeds.begin(), study.speeds.end()), study.g));
-    // Overlap and gap checks of the solver (names both bodies on overlap).
-    std::vector<bem::PlacedHull> placed;
-    for (const HydroBody& b : s.pairBodies()) {
-        bem::PlacedHull h;
-        h.name = b.name;
-        h.wetHull = b.mesh.select({PanelKind::WetHull});
-        h.wetHull.transform(rotZ(b.yaw), b.position);
-        placed.push_back(std::move(h));
-    }
-    for (const auto& w : bem::checkPlacement(placed))
-        s.warnings.push_back(w);
-    for (const auto& w : s.warnings)
-        logWarning(w);
-    return s;
-}
-
-// ---------------------------------------------------------------------------------------------
-namespace {
 
 /// `have` holds every wave of `need` (a stored row solved for a wider plan serves a narrower one).
 bool holdsWaves(const ScatteringSet& have, const std::vector<IncidentWave>& need)
@@ -390,136 +165,6 @@ HydroDatabase solveConfiguration(const std::string& label, const std::vector<Hyd
     return db;
 }
 
-/// The motion systems of the three solutions. "Alone" is the ship and the boat without
-/// hydrodynamic interaction but still joined by the boat's alongside lines (motion/alongside.h):
-/// ship and boat are both the two-body system over `alone` (ship = block 0, boat = block 1).
-struct Systems {
-    MotionSystem pair, ship, boat;
-    std::shared_ptr<HydroDatabase> alone; ///< the two alone databases, block diagonal
-};
-
-Systems makeSystems(const StudyResults& r, std::vector<std::string>& warnings)
-{
-    const StudySetup& s = r.setup;
-    VesselModelOptions vo;
-    vo.rho = s.study.rho;
-    vo.g = s.study.g;
-    Systems sys;
-    auto body = [&](const StudyVessel& v, const HydroDatabase& db, int index) {
-        VesselDynamics d = makeVesselDynamics(v.vessel, v.prepared.buoyancy, db, index, vo);
-        for (auto& w : d.warnings)
-            warnings.push_back(v.vessel.name + ": " + w);
-        return d.body;
-    };
-    sys.pair.hydro = &r.pair;
-    sys.pair.bodies = {body(s.ship, r.pair, 0), body(s.boat, r.pair, 1)};
-    // The boat's lines/fenders/helm hold it alongside: the same coupling in both configurations.
-    const Vessel& boat = s.boat.vessel;
-    if (!boat.alongsideStiffness.isZero() || !boat.alongsideDamping.isZero()) {
-        sys.pair.couplingStiffness = alongsideCoupling(
-            boat.alongsideStiffness, Eigen::Vector3d::Zero(), s.boatPosition, s.boatYaw);
-        sys.pair.couplingDamping = alongsideCoupling(boat.alongsideDamping, Eigen::Vector3d::Zero(),
-                                                     s.boatPosition, s.boatYaw);
-    }
-    sys.alone =
-        std::make_shared<HydroDatabase>(combineWithoutInteraction(r.shipAlone, r.boatAlone));
-    sys.ship.hydro = sys.alone.get();
-    sys.ship.bodies = {body(s.ship, r.shipAlone, 0), body(s.boat, r.boatAlone, 0)};
-    // Alone, the ship is the ship without the boat: the lines' reaction on it (a 7 t boat on a
-    // 3700 t ship) is left out (rows 1-6 zero), so that its motions are exactly those of the
-    // ship alone; the boat is held relative to that ship motion.
-    sys.ship.couplingStiffness = sys.pair.couplingStiffness;
-    sys.ship.couplingDamping = sys.pair.couplingDamping;
-    if (sys.ship.couplingStiffness.size())
-        sys.ship.couplingStiffness.topRows(6).setZero();
-    if (sys.ship.couplingDamping.size())
-        sys.ship.couplingDamping.topRows(6).setZero();
-    sys.boat = sys.ship;
-    return sys;
-}
-
-/// Motions of every cell for one system: per speed and heading, the amplitude-dependent roll
-/// damping of each body is linearised for the sea (long-crested spectrum of the mean
-/// direction), then the equations are solved at every wave frequency.
-struct CellMotions {
-    std::vector<Eigen::VectorXcd> xi; ///< per cell
-    std::vector<Complex> elevation;   ///< η at field point 0 per cell (if the db has one)
-};
-
-CellMotions solveCells(const MotionSystem& base, const Study& study, const SeaCondition& sea,
-                       Feedback& feedback, double progressFrom, double progressTo)
-{
-    const int ns = static_cast<int>(study.speeds.size());
-    const int nh = static_cast<int>(study.headings.size());
-    const int nw = static_cast<int>(study.omegas.size());
-    CellMotions out;
-    out.xi.resize(static_cast<std::size_t>(ns * nh * nw));
-    out.elevation.assign(out.xi.size(), Complex(0.0, 0.0));
-    const bool hasField = !base.hydro->fieldPoints.empty();
-    const auto spectrum = [&](double w) { return sea.spectrum.density(w); };
-    int done = 0;
-    std::atomic<bool> stop{false}; // cancelled, or a cell failed: the other threads skip
-    // No exception may leave the parallel region (std::terminate): the first one is kept, with
-    // the cell it came from, and rethrown after the loop.
-    std::exception_ptr failure;
-    std::string failedCell;
-#pragma omp parallel for collapse(2) schedule(dynamic)
-    for (int is = 0; is < ns; ++is)
-        for (int ih = 0; ih < nh; ++ih) {
-            if (stop.load(std::memory_order_relaxed))
-                continue;
-            const double speed = study.speeds[static_cast<std::size_t>(is)];
-            double omega = 0.0;
-            try {
-                MotionSystem sys = base;
-                // Two sweeps so that coupled bodies see each other's linearised damping.
-                for (int sweep = 0; sweep < (sys.bodies.size() > 1 ? 2 : 1); ++sweep)
-                    for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
-                        if (sys.bodies[static_cast<std::size_t>(b)].viscousDamping)
-                            linearizeRollDamping(sys, b, speed, ih, study.omegas, spectrum);
-                for (int iw = 0; iw < nw; ++iw) {
-                    const std::size_t c = (static_cast<std::size_t>(is) * nh + ih) * nw + iw;
-                    omega = study.omegas[static_cast<std::size_t>(iw)];
-                    const MotionSolution m = solveMotions(sys, speed, ih, omega);
-                    out.xi[c] = m.xi;
-                    if (hasField)
-                        out.elevation[c] = freeSurfaceElevation(sys, m, 0).total();
-                }
-            } catch (...) {
-#pragma omp critical(davit_pipeline_failure)
-                if (!failure) {
-                    failure = std::current_exception();
-                    char buf[128];
-                    // ω = 0: the failure came from the roll-damping linearisation (every ω).
-                    std::snprintf(buf, sizeof buf,
-                                  omega > 0.0 ? "%.4g kn, μ = %.4g°, ω = %.4g rad/s"
-                                              : "%.4g kn, μ = %.4g°",
-                                  msToKnots(speed),
-                                  radToDeg(study.headings[static_cast<std::size_t>(ih)]), omega);
-                    failedCell = buf;
-                }
-                stop = true;
-            }
-#pragma omp critical(davit_pipeline_progress)
-            {
-                ++done;
-                feedback.progress(progressFrom + (progressTo - progressFrom) * done / (ns * nh));
-                if (feedback.isCancelled())
-                    stop = true;
-            }
-        }
-    if (failure) {
-        try {
-            std::rethrow_exception(failure);
-        } catch (const NumericalError& e) {
-            throw NumericalError("the motions failed at " + failedCell + ": " + e.problem(),
-                                 e.value(), e.limit(), e.fix());
-        }
-    }
-    feedback.checkCancelled();
-    return out;
-}
-
 Vector6cd block(const Eigen::VectorXcd& xi, int body)
 {
     return xi.segment<6>(6 * body);
@@ -530,8 +175,11 @@ Vector6cd block(const Eigen::VectorXcd& xi, int body)
 /// Version of the recipes below and of the code behind motions, statistics and grids: bump it
 /// when solveCells / the motion model / the statistics compute differently for the same inputs
 /// (a cached result of the old code would otherwise be reused).
-constexpr int kResultRecipeVersion = 3; // 2: roll damping per frequency; alone = lines kept;
-                                        // 3: encounter-frequency scattering (issue 16)
+constexpr int kResultRecipeVersion = 4; // 2: roll damping per frequency; alone = lines kept;
+                                        // 3: encounter-frequency scattering (issue 16);
+                                        // 4: η(P) of the ship alone in every configuration, the
+                                        // crane tip over the boat, free-floating configuration,
+                                        // motion flags and cell flags (issue 17)
 
 /// Key of the motions of one configuration: its panel solution, what the equations of motion
 /// are made of (mass, restoring, external and coupling matrices; the vessel definitions for
@@ -569,11 +217,13 @@ std::string motionKey(const std::string& panelKey, const MotionSystem& sys,
 }
 
 /// Key of the stage-2 statistics: the motions of the three configurations, the geometry of
-/// the launch-and-recovery parameters, g and the full sea state (incl. spreading and name,
-/// which titles the grids).
-std::string larStatisticsKey(const std::array<std::string, 3>& motionKeys, const StudySetup& s)
+/// the launch-and-recovery parameters, g, the full sea state (incl. spreading and name, which
+/// titles the grids) and the flags' inputs (Froude numbers follow from the speeds and the
+/// vessel lengths in the motion keys; the linear-roll limits come from the closed hulls).
+std::string larStatisticsKey(const std::array<std::string, 3>& motionKeys, const StudySetup& s,
+                             const CellFlagInputs& flags)
 {
-    store::HashBuilder h("lar-statistics/v1");
+    store::HashBuilder h("lar-statistics/v2");
     h.field("recipe").add(kResultRecipeVersion).field("davit").add(kVersion);
     for (const auto& k : motionKeys)
         h.field("motions").addKey(k);
@@ -582,18 +232,47 @@ std::string larStatisticsKey(const std::array<std::string, 3>& motionKeys, const
     const SeaStateSpec& sea = s.study.sea;
     h.field("sea").add(sea.name).add(sea.spectrum).add(sea.hs).add(sea.tp).add(sea.gamma);
     h.add(sea.spreadingS);
+    h.field("froude").add(flags.shipFroude).add(flags.boatFroude);
+    h.field("roll_limits").add(flags.shipRollLimit).add(flags.boatRollLimit);
     return h.hex();
 }
 
 /// Key of the polar grids: the statistics, the statistic and the limits.
 std::string polarGridsKey(const std::string& statisticsKey, const Study& st)
 {
-    store::HashBuilder h("polar-grids/v1");
+    store::HashBuilder h("polar-grids/v2");
     h.field("recipe").add(kResultRecipeVersion).field("davit").add(kVersion);
     h.field("statistics").addKey(statisticsKey).field("statistic").add(st.statistic);
     for (const auto& [name, value] : st.limits)
         h.field("limit").add(name).add(value);
     return h.hex();
+}
+
+/// The three panel problems of `setup` (pair, ship alone, boat alone), each from the cache
+/// where stored; progress over [0, top] in shares of the cubic cost of each. `out` may be
+/// null (database building keeps only the cache rows).
+void solveProblems(const StudySetup& setup, store::Cache* cache, Feedback& feedback, double top,
+                   std::array<HydroDatabase*, 3> out, std::vector<HydroProvenance>& provenance,
+                   int& solverCalls)
+{
+    const double nShip = setup.ship.prepared.bem.nPanels(),
+                 nBoat = setup.boat.prepared.bem.nPanels();
+    const std::array<double, 3> cost = {std::pow(nShip + nBoat, 3), std::pow(nShip, 3) / 4,
+                                        std::pow(nBoat, 3)};
+    const double total = cost[0] + cost[1] + cost[2];
+    provenance.resize(3);
+    double from = 0.0;
+    for (std::size_t k = 0; k < 3; ++k) {
+        const HydroProblem problem = kHydroProblems[k];
+        const double to = from + top * cost[k] / total;
+        SubFeedback fb(feedback, from, to);
+        HydroDatabase db = solveConfiguration(toString(problem), setup.bodies(problem),
+                                              setup.hydroOptions(problem), setup.scattering.get(),
+                                              cache, fb, provenance[k], solverCalls);
+        if (out[k])
+            *out[k] = std::move(db);
+        from = to;
+    }
 }
 
 /// The result of `key` from the cache when it is stored and decodes, else compute() (stored
@@ -636,7 +315,8 @@ T cachedResult(const std::string& stage, const std::string& key, std::string_vie
 
 CellMotions cachedCells(const std::string& label, const MotionSystem& sys, const std::string& key,
                         store::Cache* cache, const Study& st, const SeaCondition& sea,
-                        Feedback& feedback, double from, double to, StudyResults& r)
+                        Feedback& feedback, double from, double to, StudyResults& r,
+                        bool singularIsNaN = false)
 {
     const auto encode = [&](const CellMotions& c) {
         store::MotionCells m;
@@ -646,43 +326,101 @@ CellMotions cachedCells(const std::string& label, const MotionSystem& sys, const
         m.nModes = sys.nModes();
         m.xi = c.xi;
         m.elevation = c.elevation;
+        m.flags = c.flags;
+        m.probeOmegas = c.probeOmegas;
+        m.probeXi = c.probeXi;
+        m.probeElevation = c.probeElevation;
         return store::encodeMotionCells(m);
     };
     const auto decode = [&](const store::Bytes& bytes, const std::string& what) {
         store::MotionCells m = store::decodeMotionCells(bytes, what);
         if (m.speeds != st.speeds || m.headings != st.headings || m.omegas != st.omegas ||
-            m.nModes != sys.nModes())
+            m.nModes != sys.nModes() || m.flags.size() != m.nCells() ||
+            m.probeOmegas != tailProbeFrequencies(st.omegas.back()))
             throw InputError("the cached " + what + " are for another grid", {}, {},
                              "they are recomputed");
-        return CellMotions{std::move(m.xi), std::move(m.elevation)};
+        return CellMotions{std::move(m.xi),      std::move(m.elevation),
+                           std::move(m.flags),   std::move(m.probeOmegas),
+                           std::move(m.probeXi), std::move(m.probeElevation)};
     };
     CellMotions out = cachedResult<CellMotions>(
         "motions " + label, key, store::kBlobMotion, cache, r,
         [&] {
             ++r.motionSolves;
-            return solveCells(sys, st, sea, feedback, from, to);
+            return solveCells(sys, st, sea, feedback, from, to, singularIsNaN);
         },
         encode, decode);
     feedback.progress(to);
     return out;
 }
 
-/// Motions -> transfer functions -> statistics -> grids (everything after the panel method),
-/// each stage from the cache (or, for the motions, from the previous run in `r`) when its key
-/// is stored.
+/// Stage-1 input of the three configurations, on the study's ω grid or (`probes`) at the tail
+/// probes above it. Parameter 2's η(P) is the ship-alone elevation below P in every
+/// configuration (conventions.md: the boat is not in the water); the pair's gap elevation only
+/// adds MotionFlag::GapResonant to the interaction cells (none at the probes).
+LarInput larInput(const StudySetup& setup, const CellMotions& pair, const CellMotions& alone,
+                  const CellMotions& free, bool probes)
+{
+    const Study& st = setup.study;
+    LarInput in;
+    in.speeds = st.speeds;
+    in.headings = st.headings;
+    in.omegas = probes ? pair.probeOmegas : st.omegas;
+    in.g = st.g;
+    in.geometry.shipReference = Eigen::Vector3d::Zero();
+    in.geometry.boatReference = setup.boatPosition;
+    in.geometry.boatYaw = setup.boatYaw;
+    in.geometry.craneTip = setup.craneTip;
+    in.geometry.liftingPoint = setup.liftingPoint;
+    in.allocate();
+    LarMotionSet& inter = in.set(Configuration::Interaction);
+    LarMotionSet& lines = in.set(Configuration::Alone);
+    LarMotionSet& floating = in.set(Configuration::FreeFloating);
+    const auto xi = [probes](const CellMotions& m) -> const std::vector<Eigen::VectorXcd>& {
+        return probes ? m.probeXi : m.xi;
+    };
+    const auto eta = [probes](const CellMotions& m) -> const std::vector<Complex>& {
+        return probes ? m.probeElevation : m.elevation;
+    };
+    for (LarMotionSet* m : {&inter, &lines, &floating})
+        m->flags.assign(in.nCells(), 0);
+    for (std::size_t c = 0; c < in.nCells(); ++c) {
+        inter.ship[c] = block(xi(pair)[c], 0);
+        inter.boat[c] = block(xi(pair)[c], 1);
+        inter.surfaceElevationAtP[c] = eta(alone)[c];
+        lines.ship[c] = block(xi(alone)[c], 0);
+        lines.boat[c] = block(xi(alone)[c], 1);
+        lines.surfaceElevationAtP[c] = eta(alone)[c];
+        floating.ship[c] = block(xi(free)[c], 0);
+        floating.boat[c] = block(xi(free)[c], 1);
+        floating.surfaceElevationAtP[c] = eta(free)[c];
+        if (probes)
+            continue;
+        inter.flags[c] = pair.flags[c];
+        if (std::abs(pair.elevation[c]) > kGapAmplification)
+            inter.flags[c] |= MotionFlag::GapResonant;
+        lines.flags[c] = alone.flags[c];
+        floating.flags[c] = free.flags[c];
+    }
+    return in;
+}
+
+/// Motions -> transfer functions -> statistics and flags -> grids (everything after the panel
+/// method), each stage from the cache (or, for the motions, from the previous run in `r`) when
+/// its key is stored.
 void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedback)
 {
     const Study& st = r.setup.study;
     const SeaCondition sea = studySeaCondition(st);
     auto t0 = Clock::now();
     feedback.stage("motions");
-    Systems sys = makeSystems(r, r.warnings);
+    const ConfigurationSystems sys =
+        makeConfigurationSystems(r.setup, r.pair, r.shipAlone, r.boatAlone, r.warnings);
+    const std::string aloneKey = r.provenance[1].key + r.provenance[2].key;
+    const std::vector<const StudyVessel*> vessels = {&r.setup.ship, &r.setup.boat};
     const std::array<std::string, 3> motionKeys = {
-        motionKey(r.provenance[0].key, sys.pair, {&r.setup.ship, &r.setup.boat}, st),
-        motionKey(r.provenance[1].key + r.provenance[2].key, sys.ship,
-                  {&r.setup.ship, &r.setup.boat}, st),
-        motionKey(r.provenance[1].key + r.provenance[2].key, sys.boat,
-                  {&r.setup.ship, &r.setup.boat}, st)};
+        motionKey(r.provenance[0].key, sys.pair, vessels, st),
+        motionKey(aloneKey, sys.alone, vessels, st), motionKey(aloneKey, sys.free, vessels, st)};
     // What-if with unchanged motions (limits, statistic, or a sea that no damping depends on):
     // the stage-1 transfer functions of the previous run are still exact.
     const bool keep = !r.transfer.speeds.empty() && r.resultProvenance.size() >= 3 &&
@@ -704,43 +442,39 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
     } else {
         const CellMotions pair =
             cachedCells("pair", sys.pair, motionKeys[0], cache, st, sea, feedback, 0.80, 0.90, r);
-        const CellMotions ship = cachedCells("ship alone", sys.ship, motionKeys[1], cache, st, sea,
-                                             feedback, 0.90, 0.94, r);
-        const CellMotions boat = cachedCells("boat alone", sys.boat, motionKeys[2], cache, st, sea,
-                                             feedback, 0.94, 0.98, r);
-
-        LarInput in;
-        in.speeds = st.speeds;
-        in.headings = st.headings;
-        in.omegas = st.omegas;
-        in.g = st.g;
-        in.geometry.shipReference = Eigen::Vector3d::Zero();
-        in.geometry.boatReference = r.setup.boatPosition;
-        in.geometry.boatYaw = r.setup.boatYaw;
-        in.geometry.craneTip = r.setup.craneTip;
-        in.geometry.liftingPoint = r.setup.liftingPoint;
-        in.allocate();
-        LarMotionSet& inter = in.set(Configuration::Interaction);
-        LarMotionSet& alone = in.set(Configuration::Alone);
-        for (std::size_t c = 0; c < in.nCells(); ++c) {
-            inter.ship[c] = block(pair.xi[c], 0);
-            inter.boat[c] = block(pair.xi[c], 1);
-            inter.surfaceElevationAtP[c] = pair.elevation[c];
-            alone.ship[c] = block(ship.xi[c], 0);
-            alone.boat[c] = block(boat.xi[c], 1);
-            alone.surfaceElevationAtP[c] = ship.elevation[c];
-        }
-        r.transfer = computeLarTransferFunctions(in);
+        const CellMotions alone =
+            cachedCells("alone", sys.alone, motionKeys[1], cache, st, sea, feedback, 0.90, 0.94, r);
+        // The free-floating boat is an extra view: a cell singular without the lines (no
+        // restoring in surge, sway, yaw at ω_e -> 0) is NaN with a warning, not a failed run.
+        const CellMotions free = cachedCells("free_floating", sys.free, motionKeys[2], cache, st,
+                                             sea, feedback, 0.94, 0.98, r, true);
+        const std::size_t nw = st.omegas.size();
+        std::size_t singular = 0;
+        for (std::size_t c = 0; c < free.xi.size(); c += nw) // a singular cell: NaN at every ω
+            singular += !free.xi[c].allFinite() && !free.xi[c + nw - 1].allFinite();
+        if (singular > 0)
+            r.warnings.push_back(
+                "free_floating: the motions of " + std::to_string(singular) + " of " +
+                std::to_string(free.xi.size() / nw) +
+                " (speed, heading) cells are singular (the free boat has no restoring in surge, "
+                "sway or yaw at an encounter frequency near 0) and are left as NaN; give the "
+                "boat external_stiffness (its helm) to see them");
+        r.transfer = computeLarTransferFunctions(larInput(r.setup, pair, alone, free, false));
+        r.probeTransfer = computeLarTransferFunctions(larInput(r.setup, pair, alone, free, true));
         r.secondsMotions = secondsSince(t0);
     }
 
     t0 = Clock::now();
     feedback.stage("statistics");
-    const std::string statisticsKey = larStatisticsKey(motionKeys, r.setup);
+    const std::string statisticsKey = larStatisticsKey(motionKeys, r.setup, r.flagInputs);
     r.statistics = cachedResult<LarStatistics>(
         "statistics", statisticsKey, store::kBlobStatistics, cache, r,
-        [&] { return computeLarStatistics(r.transfer, sea); }, &store::encodeLarStatistics,
-        &store::decodeLarStatistics);
+        [&] {
+            LarStatistics s = computeLarStatistics(r.transfer, sea);
+            s.doubts = computeCellDoubts(r.transfer, s, sea, r.flagInputs, &r.probeTransfer);
+            return s;
+        },
+        &store::encodeLarStatistics, &store::decodeLarStatistics);
     r.grids = cachedResult<std::vector<PolarGrid>>(
         "polar grids", polarGridsKey(statisticsKey, st), store::kBlobPolar, cache, r,
         [&] {
@@ -766,7 +500,8 @@ const PolarGrid& StudyResults::grid(const std::string& parameter,
             return g;
     throw InputError("no polar grid for this parameter and configuration",
                      parameter + " / " + configuration, {},
-                     "use a parameter name of docs/cli.md and alone, interaction or difference");
+                     "use a parameter name of docs/cli.md and alone, interaction, free_floating "
+                     "or difference");
 }
 
 StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback)
@@ -782,36 +517,13 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
     store::Cache* c = cache ? &*cache : nullptr;
 
     const auto t0 = Clock::now();
-    // Cost shares for the progress bar: the pair dominates (all panels of both hulls).
-    const double nShip = r.setup.ship.prepared.bem.nPanels(),
-                 nBoat = r.setup.boat.prepared.bem.nPanels();
-    const double wPair = std::pow(nShip + nBoat, 3), wShip = std::pow(nShip, 3) / 4,
-                 wBoat = std::pow(nBoat, 3);
-    const double total = wPair + wShip + wBoat;
-    const double p1 = 0.8 * wPair / total, p2 = p1 + 0.8 * wShip / total;
-    r.provenance.resize(3);
-    {
-        SubFeedback fb(feedback, 0.0, p1);
-        r.pair =
-            solveConfiguration("pair", r.setup.pairBodies(), r.setup.hydroOptions(true, true),
-                               r.setup.scattering.get(), c, fb, r.provenance[0], r.solverCalls);
-    }
-    {
-        SubFeedback fb(feedback, p1, p2);
-        r.shipAlone =
-            solveConfiguration("ship alone", r.setup.shipBodies(), r.setup.hydroOptions(true),
-                               r.setup.scattering.get(), c, fb, r.provenance[1], r.solverCalls);
-    }
-    {
-        SubFeedback fb(feedback, p2, 0.8);
-        r.boatAlone =
-            solveConfiguration("boat alone", r.setup.boatBodies(), r.setup.hydroOptions(false),
-                               r.setup.scattering.get(), c, fb, r.provenance[2], r.solverCalls);
-    }
+    solveProblems(r.setup, c, feedback, 0.8, {&r.pair, &r.shipAlone, &r.boatAlone}, r.provenance,
+                  r.solverCalls);
     r.secondsHydro = secondsSince(t0);
     for (const HydroDatabase* db : {&r.pair, &r.shipAlone, &r.boatAlone})
         for (const auto& w : db->checks.warnings)
             r.warnings.push_back(w);
+    r.flagInputs = cellFlagInputs(r.setup, r.warnings);
     motionsAndStatistics(r, c, feedback);
     return r;
 }
@@ -885,27 +597,8 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     DatabaseReport rep;
     rep.omegas = setup.hydroOmegas;
     rep.nHeadings = static_cast<int>(s.headings.size());
-    rep.provenance.resize(3);
-    const double nShip = setup.ship.prepared.bem.nPanels(),
-                 nBoat = setup.boat.prepared.bem.nPanels();
-    const double wPair = std::pow(nShip + nBoat, 3), wShip = std::pow(nShip, 3) / 4,
-                 wBoat = std::pow(nBoat, 3), total = wPair + wShip + wBoat;
-    const double p1 = wPair / total, p2 = p1 + wShip / total;
-    {
-        SubFeedback fb(feedback, 0.0, p1);
-        solveConfiguration("pair", setup.pairBodies(), setup.hydroOptions(true, true),
-                           setup.scattering.get(), &cache, fb, rep.provenance[0], rep.solverCalls);
-    }
-    {
-        SubFeedback fb(feedback, p1, p2);
-        solveConfiguration("ship alone", setup.shipBodies(), setup.hydroOptions(true),
-                           setup.scattering.get(), &cache, fb, rep.provenance[1], rep.solverCalls);
-    }
-    {
-        SubFeedback fb(feedback, p2, 1.0);
-        solveConfiguration("boat alone", setup.boatBodies(), setup.hydroOptions(false),
-                           setup.scattering.get(), &cache, fb, rep.provenance[2], rep.solverCalls);
-    }
+    solveProblems(setup, &cache, feedback, 1.0, {nullptr, nullptr, nullptr}, rep.provenance,
+                  rep.solverCalls);
     rep.seconds = secondsSince(t0);
     return rep;
 }

@@ -1,8 +1,17 @@
 #pragma once
-// The study pipeline: study document -> vessels and panelled hulls -> boat placement ->
-// panel-method solutions (pair with interaction, each vessel alone; from the cache when
-// possible) -> motions at every speed x heading x frequency (roll damping linearised for the
-// sea state) -> launch-and-recovery transfer functions (kept) -> statistics and polar grids.
+// The study pipeline: study document -> vessels and panelled hulls -> boat placement and the
+// crane tip over it (study/setup.h) -> panel-method solutions (pair with interaction, each
+// vessel alone; from the cache when possible) -> motions at every speed x heading x frequency
+// (roll damping linearised for the sea state) of the three configurations (ops/lar_parameters.h:
+// "alone" = no interaction, boat held by its lines; "interaction"; "free_floating" = no
+// interaction and no lines) -> launch-and-recovery transfer functions (kept) -> statistics with
+// the flags of every cell (ops/cell_flags.h) and polar grids.
+//
+// Parameter 2 (conventions.md): η(P) is the ship-alone solution's surface elevation at P's
+// horizontal position (incident + the ship's diffracted and radiated waves, the ship moving as
+// it does alone), in every configuration: the boat hangs from the crane, not in the water. The
+// pair's field point is the middle of the gap; its elevation only marks the gap-resonance
+// band (MotionFlag::GapResonant: |η_gap| > kGapAmplification per unit wave).
 //
 // What is recomputed when the study changes (what-if planning):
 //   sea state / spreading / statistic / limits -> recomputeStatistics(): motions (roll damping
@@ -18,7 +27,8 @@
 //                    matrices, the vessel definitions (mass properties, damping model,
 //                    appendages), speeds, headings, wave frequencies, ρ, g, and the sea spectrum
 //                    when a body has amplitude-dependent (linearised) roll damping;
-//   statistics       the three motion keys + P, Q, boat placement, g, the full sea state;
+//   statistics       the three motion keys + P, Q, boat placement, g, the full sea state,
+//                    the vessels' linear-roll limits (flags);
 //   polar grids      statistics key + statistic + limits.
 // So a rerun of the same study loads everything; a limits or statistic change recomputes only
 // the grids; a sea change reuses the motions of bodies whose damping does not depend on it.
@@ -35,6 +45,7 @@
 #include "ops/lar_transfer.h"
 #include "ops/limits.h"
 #include "ops/polar_grid.h"
+#include "study/setup.h"
 #include "study/study.h"
 
 #include <Eigen/Core>
@@ -45,46 +56,6 @@
 #include <vector>
 
 namespace davit {
-
-/// One vessel of the study: its definition and its hull ready for the solver
-/// (motion/vessel_hydro.h: wet hull + lid, dry part, hydrostatics, buoyancy restoring).
-struct StudyVessel {
-    Vessel vessel;
-    PreparedVessel prepared;
-    /// Wet + lid + dry panels in body axes (floating position), for the 3D view.
-    PanelMesh display() const;
-};
-
-/// Everything before the panel method: vessels, meshes, placement, grids.
-struct StudySetup {
-    Study study;
-    StudyVessel ship, boat;
-    Eigen::Vector3d boatPosition = Eigen::Vector3d::Zero(); ///< boat reference point, study frame
-    double boatYaw = 0.0;                                   ///< rad
-    Eigen::Vector3d craneTip = Eigen::Vector3d::Zero();     ///< P, ship axes (water axes)
-    Eigen::Vector3d liftingPoint = Eigen::Vector3d::Zero(); ///< Q, boat axes (water axes)
-    /// Where η(P) is evaluated (study frame, z = 0): below P, or in the gap when the boat's
-    /// waterplane covers that point (a warning says so).
-    Eigen::Vector3d surfacePointBelowP = Eigen::Vector3d::Zero();
-    std::vector<double> hydroOmegas; ///< panel-method frequencies, rad/s
-    /// The encounter-frequency scattering every configuration solves (forward_speed.h): the
-    /// incident waves (headings x wave frequencies) each panel-method frequency scatters so that
-    /// every speed 0..max of the study finds its ω_e bracketed.
-    std::shared_ptr<const ScatteringPlan> scattering;
-    std::vector<std::string> warnings;
-
-    /// The solver bodies of a configuration: {ship, boat} (pair), {ship} or {boat}.
-    std::vector<HydroBody> pairBodies() const;
-    std::vector<HydroBody> shipBodies() const;
-    std::vector<HydroBody> boatBodies() const;
-    /// `pair`: the two-body problem, the only one that takes the study's gap damping lid.
-    HydroOptions hydroOptions(bool withFieldPoint, bool pair = false) const;
-};
-
-/// Loads the vessels and hulls, clips and lids them, places the boat beside the ship
-/// (Placement: side, gap at the waterline, longitudinal offset from the crane tip, yaw).
-/// Throws InputError / FileError naming the problem (missing file, overlap, impossible gap).
-StudySetup prepareStudy(const Study& study);
 
 struct PipelineOptions {
     std::filesystem::path cachePath; ///< empty: no cache
@@ -101,7 +72,7 @@ struct HydroProvenance {
 
 /// Where a result after the panel method came from (issue 9).
 struct ResultProvenance {
-    /// "motions pair", "motions ship alone", "motions boat alone", "statistics", "polar grids"
+    /// "motions pair", "motions alone", "motions free_floating", "statistics", "polar grids"
     std::string stage;
     std::string key;                 ///< content key of the result
     std::string source = "computed"; ///< "computed", "from cache", "kept" (previous run, memory)
@@ -114,8 +85,14 @@ struct StudyResults {
     HydroDatabase pair, shipAlone, boatAlone;
     std::vector<HydroProvenance> provenance;
     LarTransferFunctions transfer; ///< stage 1, kept for what-if statistics
+    /// Stage 1 at the tail probes above the ω grid (ops/cell_flags.h), for the truncation flag.
+    LarTransferFunctions probeTransfer;
     LarStatistics statistics;
-    std::vector<PolarGrid> grids; ///< 9 parameters x (alone, interaction, difference)
+    /// 9 parameters x (alone, interaction, free_floating, difference), parameter-major
+    std::vector<PolarGrid> grids;
+    /// The flags' per-vessel inputs: Froude numbers per speed, linear-roll limits (rad; the heel
+    /// at which GZ departs 10 % from GM·φ, linearRollLimit; ∞ when unknown).
+    CellFlagInputs flagInputs;
     std::vector<std::string> warnings;
     double secondsHydro = 0.0, secondsMotions = 0.0, secondsStatistics = 0.0;
     int solverCalls = 0; ///< panel-method frequencies solved in this run (0: all from cache)
@@ -170,9 +147,5 @@ struct DatabaseReport {
 /// Requires options.cachePath.
 DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
                              const PipelineOptions& options, Feedback& feedback);
-
-/// The panel-method frequency grid of a study: from the lowest wave frequency down to ...
-/// see pipeline.cpp; exposed for the database builder.
-std::vector<double> hydroFrequencyGrid(const Study& study);
 
 } // namespace davit

@@ -77,6 +77,86 @@ std::string str(const json& j, const char* key, const std::string& fallback, con
     return j.at(key).get<std::string>();
 }
 
+/// A JSON array of exactly n numbers.
+std::vector<double> numbers(const json& j, const char* key, std::size_t n, const fs::path& file,
+                            const std::string& ctx)
+{
+    const json& v = j.at(key);
+    if (!v.is_array() || v.size() != n)
+        fail(file, ctx + key, "expected " + std::to_string(n) + " numbers, got " + v.dump());
+    std::vector<double> out;
+    for (const auto& x : v) {
+        if (!x.is_number() || !std::isfinite(x.get<double>()))
+            fail(file, ctx + key, "expected finite numbers, got " + v.dump());
+        out.push_back(x.get<double>());
+    }
+    return out;
+}
+
+CraneSpec craneFromJson(const json& c, const fs::path& file)
+{
+    if (!c.is_object())
+        fail(file, "crane", "expected an object");
+    CraneSpec k;
+    if (c.contains("sides")) {
+        const json& sides = c.at("sides");
+        if (!sides.is_array() || sides.empty())
+            fail(file, "crane.sides", "expected a list of \"starboard\" and/or \"port\"");
+        k.starboard = k.port = false;
+        for (const auto& v : sides) {
+            const std::string side = v.is_string() ? v.get<std::string>() : v.dump();
+            if (side == "starboard")
+                k.starboard = true;
+            else if (side == "port")
+                k.port = true;
+            else
+                fail(file, "crane.sides", "expected \"starboard\" or \"port\", got " + side);
+        }
+    }
+    if (c.contains("pedestal_m")) {
+        const auto v = numbers(c, "pedestal_m", 3, file, "crane.");
+        k.pedestal = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    if (c.contains("outreach_m")) {
+        // [min, max], max null for no upper limit.
+        const json& o = c.at("outreach_m");
+        const bool open = o.is_array() && o.size() == 2 && o[1].is_null();
+        const auto v = open ? numbers(json{{"outreach_m", json::array({o[0]})}}, "outreach_m", 1,
+                                      file, "crane.")
+                            : numbers(c, "outreach_m", 2, file, "crane.");
+        k.outreachMin = v[0];
+        k.outreachMax = open ? std::numeric_limits<double>::infinity() : v[1];
+    }
+    if (c.contains("tip_height_m"))
+        k.tipHeight = number(c, "tip_height_m", 0.0, file, "crane.");
+    if (c.contains("tip_m")) {
+        const auto v = numbers(c, "tip_m", 3, file, "crane.");
+        k.pinnedTip = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    return k;
+}
+
+json craneToJson(const CraneSpec& k)
+{
+    json c;
+    json sides = json::array();
+    if (k.starboard)
+        sides.push_back("starboard");
+    if (k.port)
+        sides.push_back("port");
+    c["sides"] = sides;
+    if (k.pedestal)
+        c["pedestal_m"] = {k.pedestal->x(), k.pedestal->y(), k.pedestal->z()};
+    if (k.outreachMin > 0.0 || std::isfinite(k.outreachMax))
+        c["outreach_m"] = {k.outreachMin,
+                           std::isfinite(k.outreachMax) ? json(k.outreachMax) : json(nullptr)};
+    if (k.tipHeight)
+        c["tip_height_m"] = *k.tipHeight;
+    if (k.pinnedTip)
+        c["tip_m"] = {k.pinnedTip->x(), k.pinnedTip->y(), k.pinnedTip->z()};
+    return c;
+}
+
 fs::path resolve(const fs::path& p, const fs::path& studyFile)
 {
     if (p.empty() || p.is_absolute())
@@ -95,6 +175,17 @@ void Study::validate() const
     DAVIT_REQUIRE(placement.gap > 0 && placement.gap < 1000, "the boat gap must be positive",
                   std::to_string(placement.gap) + " m", "0 < gap < 1000 m",
                   "give the ship-to-boat distance at the waterline");
+    DAVIT_REQUIRE(crane.starboard || crane.port, "the crane serves no side", {},
+                  "starboard and/or port", "list the sides in crane.sides");
+    DAVIT_REQUIRE(crane.outreachMin >= 0 && crane.outreachMax > crane.outreachMin,
+                  "impossible crane outreach",
+                  std::to_string(crane.outreachMin) + " .. " + std::to_string(crane.outreachMax) +
+                      " m",
+                  "0 <= min < max", "fix crane.outreach_m");
+    DAVIT_REQUIRE(!crane.tipHeight || (*crane.tipHeight > -50 && *crane.tipHeight < 200),
+                  "crane tip height out of range",
+                  std::to_string(crane.tipHeight.value_or(0.0)) + " m", "-50 .. 200 m",
+                  "fix crane.tip_height_m (m above the calm waterline)");
     DAVIT_REQUIRE(rho > 0 && rho < 5000, "water density out of range", std::to_string(rho),
                   "0 < ρ < 5000 kg/m³", "use 1025 for sea water");
     DAVIT_REQUIRE(g > 0 && g < 100, "gravity out of range", std::to_string(g), "0 < g < 100",
@@ -175,6 +266,8 @@ Study studyFromJson(const std::string& text, const fs::path& file)
             number(p, "longitudinal_offset_m", 0.0, file, "placement.");
         s.placement.yaw = degToRad(number(p, "yaw_deg", 0.0, file, "placement."));
     }
+    if (j.contains("crane"))
+        s.crane = craneFromJson(j.at("crane"), file);
     if (j.contains("environment")) {
         const json& e = j.at("environment");
         s.rho = number(e, "rho_kg_m3", s.rho, file, "environment.");
@@ -271,6 +364,7 @@ std::string studyToJson(const Study& s, const fs::path& relativeTo)
                       {"gap_m", s.placement.gap},
                       {"longitudinal_offset_m", s.placement.longitudinalOffset},
                       {"yaw_deg", radToDeg(s.placement.yaw)}};
+    j["crane"] = craneToJson(s.crane);
     j["environment"] = {{"rho_kg_m3", s.rho}, {"g_m_s2", s.g}};
     j["sea"] = {{"name", s.sea.name},   {"spectrum", s.sea.spectrum},
                 {"hs_m", s.sea.hs},     {"tp_s", s.sea.tp},

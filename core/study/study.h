@@ -15,8 +15,13 @@
 //     "boat": "../vessels/rhib.json",              // vessel with the lifting point
 //     "placement": { "side": "starboard",          // or "port"
 //                    "gap_m": 1.5,                 // ship side to boat side at the waterline
-//                    "longitudinal_offset_m": 0.0, // boat reference x minus crane tip x
+//                    "longitudinal_offset_m": 0.0, // boat reference x minus the crane's x
 //                    "yaw_deg": 0.0 },             // boat heading relative to the ship
+//     "crane": { "sides": ["starboard", "port"],   // sides the crane serves
+//                "pedestal_m": [0, 5.8, 6.0],      // slewing axis (x, |y|, z), ship axes
+//                "outreach_m": [2.0, 6.0],         // horizontal reach from the axis, min..max
+//                "tip_height_m": 8.0,              // z of the crane tip
+//                "tip_m": [x, y, z] },             // optional: pins the tip there
 //     "environment": { "rho_kg_m3": 1025.0, "g_m_s2": 9.80665 },
 //     "sea": { "name": "upper Sea State 3", "spectrum": "jonswap",  // or "bretschneider"
 //              "hs_m": 1.25, "tp_s": 7.5, "gamma": 3.3,
@@ -29,8 +34,12 @@
 //     "hydro": { "lids": true, "omega_e_max_rad_s": 4.0, "omega_e_step_rad_s": 0.1 }
 //   }
 
+#include <Eigen/Core>
+
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,8 +50,30 @@ enum class BoatSide { Starboard, Port };
 struct Placement {
     BoatSide side = BoatSide::Starboard;
     double gap = 1.5;                ///< m, ship side to boat side at the waterline (> 0)
-    double longitudinalOffset = 0.0; ///< m, boat reference x minus crane tip x (ship axes)
+    double longitudinalOffset = 0.0; ///< m, boat reference x minus the crane's x (ship axes)
     double yaw = 0.0;                ///< rad, boat heading relative to the ship
+};
+
+/// The launch-and-recovery crane (davit) on the ship. In a launch or recovery the hook is over
+/// the boat (conventions.md), so the crane tip P is put horizontally over the boat's lifting
+/// point Q at `tipHeight`, for the chosen side, gap and offset, as far as the crane reaches
+/// (study/setup.h placeCrane). A crane on each served side: the slewing axis of the side's
+/// crane is at (x, ∓|y|, z) of `pedestal` (starboard y < 0, port y > 0), so both sides are
+/// mirror images. Without a pedestal there is no reach check and the crane's x is that of the
+/// ship's "crane_tip" point.
+struct CraneSpec {
+    bool starboard = true;                   ///< serves the starboard side
+    bool port = true;                        ///< serves the port side
+    std::optional<Eigen::Vector3d> pedestal; ///< m, ship axes; y used as |y| (see above)
+    double outreachMin = 0.0;                ///< m, horizontal, from the slewing axis
+    double outreachMax = std::numeric_limits<double>::infinity(); ///< m
+    /// m above the calm waterline (ship axes z); empty: z of the ship's "crane_tip" point.
+    std::optional<double> tipHeight;
+    /// m, ship axes: the tip pinned there instead of over the lifting point (a warning says
+    /// how far from over the boat it is).
+    std::optional<Eigen::Vector3d> pinnedTip;
+
+    bool serves(BoatSide side) const { return side == BoatSide::Starboard ? starboard : port; }
 };
 
 struct SeaStateSpec {
@@ -70,6 +101,7 @@ struct Study {
     std::filesystem::path ship; ///< vessel JSON (absolute after reading)
     std::filesystem::path boat; ///< vessel JSON (absolute after reading)
     Placement placement;
+    CraneSpec crane;
     double rho = 1025.0;
     double g = 9.80665;
     SeaStateSpec sea;

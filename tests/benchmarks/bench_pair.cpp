@@ -61,7 +61,7 @@ static void BM_demoPair(benchmark::State& state)
 {
     const Study study = readStudy(std::string(DAVIT_RESOURCES) + "/demo/demo.davit");
     const StudySetup setup = prepareStudy(study);
-    HydroOptions options = setup.hydroOptions(true);
+    HydroOptions options = setup.hydroOptions(HydroProblem::Pair);
     const int nF = static_cast<int>(state.range(0));
     const std::vector<double> all = setup.hydroOmegas;
     options.omegas.clear();
@@ -74,7 +74,7 @@ static void BM_demoPair(benchmark::State& state)
         options.onFrequency = [&](const HydroFrequencyResult&) {
             end.push_back(processCpuSeconds());
         };
-        const HydroDatabase db = solveHydro(setup.pairBodies(), options, fb);
+        const HydroDatabase db = solveHydro(setup.bodies(HydroProblem::Pair), options, fb);
         double cpuAsm = 0, cpuRest = 0;
         for (int f = 0; f < nF && f < int(fb.assemblyEnd.size()) && f < int(end.size()); ++f) {
             cpuAsm += fb.assemblyEnd[std::size_t(f)] - fb.start[std::size_t(f)];

@@ -156,6 +156,7 @@ struct HullView::Impl {
     QStackedLayout* stack = nullptr;
     QLabel* placeholder = nullptr;
     QLabel* error = nullptr;
+    QLabel* warning = nullptr; ///< placement warnings (crane out of reach, tip not over the boat)
     detail::VtkHost* host = nullptr;
 
     vtkSmartPointer<vtkRenderer> renderer;
@@ -590,6 +591,13 @@ HullView::HullView(QWidget* parent) : QWidget(parent), d(std::make_unique<Impl>(
     d->error->hide();
     d->error->move(8, 8);
     d->error->raise();
+    d->warning = new QLabel(this);
+    d->warning->setObjectName(QStringLiteral("hullViewWarning"));
+    d->warning->setStyleSheet(
+        QStringLiteral("background: rgba(255, 170, 40, 220); color: black; padding: 6px;"));
+    d->warning->setWordWrap(true);
+    d->warning->hide();
+    d->warning->raise();
 }
 
 HullView::~HullView()
@@ -675,6 +683,22 @@ QString HullView::errorText() const
     return d->error->text();
 }
 
+void HullView::setWarningText(const QString& text)
+{
+    d->warning->setText(text);
+    d->warning->setVisible(!text.isEmpty());
+    d->warning->setMaximumWidth(std::max(200, width() - 16));
+    d->warning->adjustSize();
+    // Along the bottom edge, clear of the error text at the top.
+    d->warning->move(8, std::max(8, height() - d->warning->height() - 8));
+    d->warning->raise();
+}
+
+QString HullView::warningText() const
+{
+    return d->warning->text();
+}
+
 void HullView::setStandardView(StandardView view)
 {
     d->view = view;
@@ -707,10 +731,11 @@ QImage HullView::renderImage()
 {
     if (d->host) {
         QImage img = d->host->grabFramebuffer();
-        if (d->error->isVisible()) {
-            QPainter p(&img);
-            d->error->render(&p, d->error->pos());
-        }
+        for (QLabel* label : {d->error, d->warning})
+            if (label->isVisible()) {
+                QPainter p(&img);
+                label->render(&p, label->pos());
+            }
         return img;
     }
     return grab().toImage();

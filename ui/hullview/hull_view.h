@@ -5,7 +5,8 @@
 // Shows PanelMesh objects in the study frame (conventions.md: x forward, y to port, z up,
 // metres): wet hull panels yellow, dry hull panels green, lids grey and translucent,
 // appendages red and propellers blue; panel edges and outward normals (arrows) on demand; the
-// calm waterplane z = 0; the crane tip P and lifting point Q with a line between them; an axes
+// calm waterplane z = 0; the crane tip P and lifting point Q with a line between them (placement
+// warnings, e.g. the tip not over the boat, in an amber text along the bottom); an axes
 // triad; standard views. A left click on a panel emits panelPicked() with its number, area,
 // normal and warning.
 //
@@ -100,6 +101,10 @@ public:
     /// A red error text over the view (e.g. "boat overlaps the ship"); empty hides it.
     void setErrorText(const QString& text);
     QString errorText() const;
+    /// An amber warning text along the bottom (e.g. "the crane tip is 2 m from over the lifting
+    /// point"); empty hides it.
+    void setWarningText(const QString& text);
+    QString warningText() const;
 
     void setStandardView(StandardView view);
     /// Fits the camera to the scene, keeping the direction of view.

@@ -141,31 +141,88 @@ std::vector<std::string> checkPlacement(const std::vector<PlacedHull>& bodies)
 }
 
 namespace {
-
 using Vec2 = Eigen::Vector2d;
-struct Segment {
-    Vec2 a, b;
-};
+using Segment = WaterlinePlan::Segment;
+} // namespace
 
-/// Waterline segments of a placed wet hull in the horizontal plane (closed contours wrap).
-std::vector<Segment> waterlineSegments(const PanelMesh& wet, std::vector<double>& edgeLengths)
+WaterlinePlan::WaterlinePlan(const PanelMesh& wet, double yaw, const Eigen::Vector2d& offset)
 {
     double extent = 1.0;
     for (const auto& v : wet.vertices())
         extent = std::max(extent, v.cwiseAbs().maxCoeff());
-    std::vector<Segment> segs;
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw).toRotationMatrix();
     for (const WaterlineContour& c : waterlineContours(wet, 1e-9 * extent)) {
         const std::size_t n = c.points.size();
         const std::size_t nSeg = c.closed ? n : (n > 0 ? n - 1 : 0);
         for (std::size_t k = 0; k < nSeg; ++k) {
-            const Eigen::Vector3d& p = c.points[k];
-            const Eigen::Vector3d& q = c.points[(k + 1) % n];
-            segs.push_back({p.head<2>(), q.head<2>()});
-            edgeLengths.push_back((q - p).head<2>().norm());
+            const Eigen::Vector2d p = c.points[k].head<2>();
+            const Eigen::Vector2d q = c.points[(k + 1) % n].head<2>();
+            m_segments.push_back({R * p + offset, R * q + offset});
+            m_lengths.push_back((q - p).norm());
         }
     }
-    return segs;
 }
+
+std::optional<double> WaterlinePlan::sideAt(double x, bool starboard) const
+{
+    std::optional<double> best;
+    for (const Segment& s : m_segments) {
+        const double x0 = std::min(s.a.x(), s.b.x()), x1 = std::max(s.a.x(), s.b.x());
+        if (x < x0 || x > x1)
+            continue;
+        double y;
+        if (x1 - x0 < 1e-12)
+            y = starboard ? std::min(s.a.y(), s.b.y()) : std::max(s.a.y(), s.b.y());
+        else
+            y = s.a.y() + (s.b.y() - s.a.y()) * (x - s.a.x()) / (s.b.x() - s.a.x());
+        if (!best || (starboard ? y < *best : y > *best))
+            best = y;
+    }
+    return best;
+}
+
+bool WaterlinePlan::contains(const Eigen::Vector2d& q) const
+{
+    int crossings = 0;
+    for (const Segment& s : m_segments) {
+        if ((s.a.y() > q.y()) != (s.b.y() > q.y())) {
+            const double x =
+                s.a.x() + (q.y() - s.a.y()) * (s.b.x() - s.a.x()) / (s.b.y() - s.a.y());
+            if (x > q.x())
+                ++crossings;
+        }
+    }
+    return crossings % 2 == 1;
+}
+
+Eigen::Vector3d placeAlongside(const PanelMesh& shipWet, const PanelMesh& boatWet, bool starboard,
+                               double gap, double xBoat, double yaw)
+{
+    DAVIT_REQUIRE(std::isfinite(gap) && gap > 0.0, "the gap between ship and boat must be > 0",
+                  fmt(gap) + " m", "> 0 m", "give the ship-to-boat distance at the waterline");
+    const WaterlinePlan ship(shipWet);
+    const WaterlinePlan boat(boatWet, yaw);
+    DAVIT_REQUIRE(!ship.empty() && !boat.empty(), "a hull has no waterline", {}, {},
+                  "check the drafts: each hull must cross the calm waterline");
+    std::optional<double> yBoat;
+    for (const Segment& seg : boat.segments())
+        for (const Vec2& q : {seg.a, seg.b}) {
+            const auto side = ship.sideAt(xBoat + q.x(), starboard);
+            if (!side)
+                continue;
+            // starboard: boat point y_b + q.y <= side - gap  ->  y_b <= side - gap - q.y
+            const double c = starboard ? *side - gap - q.y() : *side + gap - q.y();
+            if (!yBoat || (starboard ? c < *yBoat : c > *yBoat))
+                yBoat = c;
+        }
+    DAVIT_REQUIRE(yBoat.has_value(), "the boat is not alongside the ship",
+                  "boat reference point at x = " + fmt(xBoat) + " m",
+                  "a boat station within the ship's waterline length",
+                  "reduce placement.longitudinal_offset_m");
+    return {xBoat, *yBoat, 0.0};
+}
+
+namespace {
 
 Vec2 closestOnSegment(const Segment& s, const Vec2& p)
 {
@@ -217,10 +274,9 @@ std::vector<GapLidPanel> gapLidPanels(const std::vector<PlacedHull>& bodies,
     std::vector<std::vector<Segment>> segs(static_cast<std::size_t>(nB));
     std::vector<double> medianEdge(static_cast<std::size_t>(nB));
     for (int b = 0; b < nB; ++b) {
-        std::vector<double> lengths;
-        segs[static_cast<std::size_t>(b)] =
-            waterlineSegments(bodies[static_cast<std::size_t>(b)].wetHull, lengths);
-        medianEdge[static_cast<std::size_t>(b)] = median(lengths);
+        const WaterlinePlan plan(bodies[static_cast<std::size_t>(b)].wetHull);
+        segs[static_cast<std::size_t>(b)] = plan.segments();
+        medianEdge[static_cast<std::size_t>(b)] = median(plan.edgeLengths());
     }
     for (int ia = 0; ia < nB; ++ia)
         for (int ib = ia + 1; ib < nB; ++ib) {

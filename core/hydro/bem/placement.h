@@ -1,5 +1,16 @@
 #pragma once
-// Placement checks of several bodies in the study frame (core/hydro/bem).
+// Placement of several bodies in the study frame (core/hydro/bem): the ONE rule that puts a
+// boat alongside a ship (placeAlongside, used by the study pipeline and `davit-cli motions`),
+// the waterline queries behind it (WaterlinePlan, also used by the gap damping lid), and the
+// solver's checks of a placement.
+//
+// Alongside (placeAlongside): the boat's reference point is put at x = xBoat (study frame =
+// ship axes) and at the y for which the smallest lateral distance between the two waterlines,
+// taken at every waterline vertex of the boat (turned by its yaw), equals the gap: on the
+// starboard side y_b = min over boat vertices q of (y_ship,min(x_b + q_x) − gap − q_y), on the
+// port side the mirror image (max, + gap). A boat vertex whose station the ship's waterline
+// does not reach does not constrain it; when none is reached InputError. Exact mirror image:
+// a ship whose waterline is y-symmetric gives y_b(port) = −y_b(starboard) to rounding.
 //
 // Overlap: a body's wet panel centroid inside another body is an InputError naming both.
 // "Inside" is decided by the solid angle that the other body's wet hull closed by its mirror
@@ -13,10 +24,45 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace davit::bem {
+
+/// The waterline of a wet hull (its WetHull panels' boundary edges on z = 0, mesh/waterline.h
+/// waterlineContours) as segments in the horizontal plane of the mesh's frame.
+class WaterlinePlan {
+public:
+    struct Segment {
+        Eigen::Vector2d a, b;
+    };
+    WaterlinePlan() = default;
+    /// The waterline of `wetHull`, turned by `yaw` (rad, about z) and moved by `offset` (m).
+    explicit WaterlinePlan(const PanelMesh& wetHull, double yaw = 0.0,
+                           const Eigen::Vector2d& offset = Eigen::Vector2d::Zero());
+
+    bool empty() const { return m_segments.empty(); }
+    const std::vector<Segment>& segments() const { return m_segments; }
+    /// Length of each segment, m (same order).
+    const std::vector<double>& edgeLengths() const { return m_lengths; }
+    /// The outermost y of the waterline at station x: the smallest (starboard) or largest
+    /// (port); nullopt where the waterline does not reach x.
+    std::optional<double> sideAt(double x, bool starboard) const;
+    /// Is the horizontal point p inside the closed waterline (crossing number)?
+    bool contains(const Eigen::Vector2d& p) const;
+
+private:
+    std::vector<Segment> m_segments;
+    std::vector<double> m_lengths;
+};
+
+/// The boat's reference point alongside the ship (rule in the header comment): `shipWet` in
+/// the study frame, `boatWet` in the boat's body axes (reference point at the origin), the
+/// boat turned by `yaw` (rad). Returns (x_b, y_b, 0), m. Throws InputError when a hull has no
+/// waterline, the gap is not positive, or the boat is not beside the ship at xBoat.
+Eigen::Vector3d placeAlongside(const PanelMesh& shipWet, const PanelMesh& boatWet, bool starboard,
+                               double gap, double xBoat, double yaw);
 
 struct PlacedHull {
     std::string name;

@@ -46,7 +46,7 @@ struct Identities {
 /// Solves the study's pair at `omegas` and checks what does not depend on the mesh resolution.
 Identities solvePair(const StudySetup& setup, const std::vector<double>& omegas)
 {
-    HydroOptions options = setup.hydroOptions(true, true);
+    HydroOptions options = setup.hydroOptions(HydroProblem::Pair);
     options.omegas = omegas;
     options.computeLimits = false;
     // The identities are those of the zero-speed problem: no encounter-frequency scattering
@@ -54,7 +54,7 @@ Identities solvePair(const StudySetup& setup, const std::vector<double>& omegas)
     options.scatteringWaves = nullptr;
     options.scatteringWavesZero.clear();
     NullFeedback fb;
-    const HydroDatabase db = solveHydro(setup.pairBodies(), options, fb);
+    const HydroDatabase db = solveHydro(setup.bodies(HydroProblem::Pair), options, fb);
     Identities id;
     [&] {
         QCOMPARE(int(db.bodies.size()), 2);
@@ -102,7 +102,7 @@ private slots:
         const StudySetup setup = prepareStudy(m_study);
         // Largest wet panel (√area, as the solver measures it) -> highest resolved frequency.
         double size = 0.0;
-        for (const HydroBody& b : setup.pairBodies())
+        for (const HydroBody& b : setup.bodies(HydroProblem::Pair))
             for (int p = 0; p < b.mesh.nPanels(); ++p)
                 if (b.mesh.geometry(p).centroid.z() < 0.0)
                     size = std::max(size, std::sqrt(b.mesh.geometry(p).area));

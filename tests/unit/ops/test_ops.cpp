@@ -303,15 +303,17 @@ private slots:
         const LarStatistics st = computeLarStatistics(computeLarTransferFunctions(in), sea);
         const OperatorLimits lim = OperatorLimits::defaults();
         const std::vector<PolarGrid> all = allLarPolarGrids(st, Statistic::Significant, &lim);
-        QCOMPARE(int(all.size()), 27);
-        const PolarGrid& a = all[3 * index(LarParameter::ShipRoll)];
-        const PolarGrid& b = all[3 * index(LarParameter::ShipRoll) + 1];
-        const PolarGrid& d = all[3 * index(LarParameter::ShipRoll) + 2];
+        QCOMPARE(int(all.size()), 36);
+        const PolarGrid& a = all[4 * index(LarParameter::ShipRoll)];
+        const PolarGrid& b = all[4 * index(LarParameter::ShipRoll) + 1];
+        const PolarGrid& f = all[4 * index(LarParameter::ShipRoll) + 2];
+        const PolarGrid& d = all[4 * index(LarParameter::ShipRoll) + 3];
         QCOMPARE(a.parameter, std::string("ship_roll"));
         QCOMPARE(a.unit, std::string("deg"));
         QCOMPARE(a.statistic, std::string("significant"));
         QCOMPARE(a.configuration, std::string("alone"));
         QCOMPARE(b.configuration, std::string("interaction"));
+        QCOMPARE(f.configuration, std::string("free_floating"));
         QCOMPARE(d.configuration, std::string("difference"));
         QCOMPARE(a.seaState, std::string("upper SS3, JONSWAP Hs 1.25 m, Tp 7.5 s, γ 3.3, "
                                          "long-crested"));
@@ -376,7 +378,7 @@ private slots:
         m = computeOperability(st, OperatorLimits::none(), Configuration::Interaction);
         QCOMPARE(m.operableFraction, 1.0);
         QCOMPARE(m.governing(1, 1), -1);
-        const PolarGrid u = m.utilisationGrid("x");
+        const PolarGrid u = m.utilisationGrid("x", Statistic::Rms);
         QCOMPARE(u.limit, 1.0);
         QVERIFY_THROWS_EXCEPTION(InputError, lim.setEdge("no_such_parameter", 1.0, Statistic::Rms));
         QVERIFY_THROWS_EXCEPTION(InputError, lim.set(LarParameter::BoatRoll, -1.0, Statistic::Rms));

@@ -490,6 +490,8 @@ private slots:
             m.elevation.emplace_back(0.1 * double(c), -0.5);
         }
         m.xi[3](4) = std::numeric_limits<double>::quiet_NaN();
+        for (std::size_t c = 0; c < m.nCells(); ++c)
+            m.flags.push_back(static_cast<std::uint8_t>(c * 7 % 32)); // issue 17: motion flags
         const Bytes bytes = encodeMotionCells(m);
         const MotionCells back = decodeMotionCells(bytes, "test");
         QCOMPARE(back.speeds, m.speeds);
@@ -501,6 +503,7 @@ private slots:
             QVERIFY(sameBits(Eigen::MatrixXcd(back.xi[c]), Eigen::MatrixXcd(m.xi[c])));
             QCOMPARE(back.elevation[c], m.elevation[c]);
         }
+        QCOMPARE(back.flags, m.flags);
         for (std::size_t cut : {std::size_t(0), std::size_t(5), bytes.size() / 2, bytes.size() - 1})
             QVERIFY_THROWS_EXCEPTION(
                 InputError,
@@ -519,7 +522,39 @@ private slots:
         for (auto& conf : st.tz)
             for (auto& mat : conf)
                 mat = Eigen::MatrixXd::Random(2, 2);
+        // Cell doubts of one grid (the others empty: not computed), every number distinct.
+        CellDoubtGrid& dg = st.doubts[1][4];
+        dg.nSpeeds = dg.nHeadings = 2;
+        dg.cells.resize(4);
+        for (std::size_t k = 0; k < 4; ++k) {
+            CellDoubt& d = dg.cells[k];
+            d.flags = static_cast<std::uint16_t>(0x80 + k);
+            d.shareAboveGrid = 0.1 + k;
+            d.shareBelowGrid = 0.2 + k;
+            d.shareWaveFrequencyDiffraction = 0.3 + k;
+            d.shareRestraint = 0.4 + k;
+            d.shareGapBand = 0.5 + k;
+            d.truncatedShare = 0.6 + k;
+            d.froude = 0.7 + k;
+            d.rollAmplitude = 0.8 + k;
+        }
         const LarStatistics sb = decodeLarStatistics(encodeLarStatistics(st), "test");
+        QVERIFY(sb.doubts[0][0].cells.empty());
+        QCOMPARE(sb.doubts[1][4].cells.size(), std::size_t(4));
+        for (std::size_t k = 0; k < 4; ++k) {
+            const CellDoubt &a = sb.doubts[1][4].cells[k], &b = dg.cells[k];
+            QCOMPARE(a.flags, b.flags);
+            for (auto [x, y] : {std::pair{a.shareAboveGrid, b.shareAboveGrid},
+                                {a.shareBelowGrid, b.shareBelowGrid},
+                                {a.shareWaveFrequencyDiffraction, b.shareWaveFrequencyDiffraction},
+                                {a.shareRestraint, b.shareRestraint},
+                                {a.shareGapBand, b.shareGapBand},
+                                {a.truncatedShare, b.truncatedShare},
+                                {a.froude, b.froude},
+                                {a.rollAmplitude, b.rollAmplitude},
+                                {a.rollLimit, b.rollLimit}})
+                QCOMPARE(x, y); // incl. the infinite roll limit
+        }
         QCOMPARE(sb.seaState, st.seaState);
         QCOMPARE(sb.waveEnergyCoverage, 0.97);
         QCOMPARE(sb.speeds, st.speeds);
@@ -538,6 +573,8 @@ private slots:
             grids[k].values = Eigen::MatrixXd::Random(2, 1);
             grids[k].limit = double(k);
         }
+        grids[1].flags = {0, 0x81};
+        grids[1].notes = {"", "ω_e above the solved grid for 12 % of m0"};
         const Bytes gb = encodePolarGrids(grids);
         const auto gback = decodePolarGrids(gb, "test");
         QCOMPARE(gback.size(), grids.size());
@@ -546,6 +583,8 @@ private slots:
             QCOMPARE(gback[k].configuration, grids[k].configuration);
             QVERIFY(sameBits(gback[k].values, grids[k].values));
             QCOMPARE(gback[k].limit, grids[k].limit);
+            QCOMPARE(gback[k].flags, grids[k].flags);
+            QCOMPARE(gback[k].notes, grids[k].notes);
         }
         // Blobs of one kind are not read as another (magic checked).
         QVERIFY_THROWS_EXCEPTION(InputError, decodePolarGrid(gb, "wrong kind"));

@@ -3,3 +3,8 @@ davit_add_test(NAME test_results_io SOURCES test_results_io.cpp LIBS davit_study
 # Results cache of the pipeline (issue 9): a small box pair, a few seconds.
 davit_add_test(NAME test_pipeline_cache SOURCES test_pipeline_cache.cpp LIBS davit_study
                LABELS unit TIMEOUT 120)
+davit_add_test(NAME test_crane SOURCES test_crane.cpp LIBS davit_study LABELS unit)
+# Launch-and-recovery layer of the pipeline (issue 17): parameter 2, port/starboard mirror,
+# truncated grids, free-floating boat; the box pair of test_pipeline_cache, four runs.
+davit_add_test(NAME test_pipeline_lar SOURCES test_pipeline_lar.cpp LIBS davit_study
+               LABELS unit TIMEOUT 300)

@@ -11,6 +11,8 @@
 #include "study/pipeline.h"
 #include "study/study.h"
 
+#include "box_study.h"
+
 #include <QtTest>
 
 #include <filesystem>
@@ -24,26 +26,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeText(const fs::path& p, const std::string& text)
-{
-    std::ofstream(p) << text;
-}
-
-/// A box vessel: displacement ρ L B T, GM > 0 (BM = B²/12T), percent-critical roll damping.
-std::string boxVessel(const std::string& name, const std::string& hull, double mass, double draft,
-                      double cogZ, double rxx, double ryy, double lpp, double beam,
-                      const std::string& points)
-{
-    const auto n = [](double v) { return std::to_string(v); };
-    return R"({"format": "davit-vessel", "version": 1, "name": ")" + name + R"(", "hull": ")" +
-           hull + R"(", "draft": )" + n(draft) + R"(, "reference_point": [0, 0], "mass": )" +
-           n(mass) + R"(, "centre_of_gravity": [0, 0, )" + n(cogZ) +
-           R"(], "radii_of_gyration": [)" + n(rxx) + ", " + n(ryy) + ", " + n(ryy) +
-           R"(], "particulars": {"lpp": )" + n(lpp) + R"(, "beam": )" + n(beam) + R"(, "draft": )" +
-           n(draft) + R"(, "cb": 0.99, "cm": 0.99, "bilge_radius": 0.0}, "points": {)" + points +
-           R"(}, "roll_damping": {"model": "percent_critical", "percent_critical": 5.0,
-           "reference_roll_amplitude_deg": 5.0}})";
-}
+using boxstudy::boxVessel;
+using boxstudy::writeText;
 
 std::vector<double> flat(const PolarGrid& g)
 {
@@ -204,7 +188,7 @@ private slots:
         QCOMPARE(second.motionSolves, 0);
         std::set<std::string> known = keysOf(first);
         checkSources(second, known);
-        for (const char* m : {"motions pair", "motions ship alone", "motions boat alone"})
+        for (const char* m : {"motions pair", "motions alone", "motions free_floating"})
             QCOMPARE(stage(second, m).source, std::string("from cache"));
         QCOMPARE(stage(second, "statistics").source, std::string("from cache"));
         QCOMPARE(stage(second, "polar grids").source, std::string("computed"));
@@ -253,7 +237,7 @@ private slots:
         checkSources(second, known);
         QVERIFY(second.motionSolves >= 2);
         QCOMPARE(stage(second, "motions pair").source, std::string("computed"));
-        QCOMPARE(stage(second, "motions ship alone").source, std::string("computed"));
+        QCOMPARE(stage(second, "motions alone").source, std::string("computed"));
         QCOMPARE(stage(second, "statistics").source, std::string("computed"));
         QVERIFY(flat(second.grid("ship_roll", "alone")) != flat(first.grid("ship_roll", "alone")));
         QVERIFY(flat(second.grid("ship_roll", "interaction")) !=

@@ -58,6 +58,12 @@ private slots:
         s.placement.side = BoatSide::Port;
         s.limits["boat_roll"] = 6.0;
         s.hydro.gapDamping = 0.05;
+        s.crane.port = false;
+        s.crane.pedestal = Eigen::Vector3d(-1.0, 5.8, 6.0);
+        s.crane.outreachMin = 2.0;
+        s.crane.outreachMax = 6.5;
+        s.crane.tipHeight = 8.5;
+        s.crane.pinnedTip = Eigen::Vector3d(-1.0, -9.0, 8.5);
         const fs::path out = tempDir() / "copy.davit";
         writeStudy(s, out);
         const Study t = readStudy(out);
@@ -65,6 +71,12 @@ private slots:
         QCOMPARE(t.placement.side, BoatSide::Port);
         QCOMPARE(t.limits.at("boat_roll"), 6.0);
         QCOMPARE(t.hydro.gapDamping, 0.05);
+        QVERIFY(t.crane.starboard && !t.crane.port);
+        QCOMPARE(*t.crane.pedestal, *s.crane.pedestal);
+        QCOMPARE(t.crane.outreachMin, 2.0);
+        QCOMPARE(t.crane.outreachMax, 6.5);
+        QCOMPARE(*t.crane.tipHeight, 8.5);
+        QCOMPARE(*t.crane.pinnedTip, *s.crane.pinnedTip);
         QCOMPARE(t.ship, s.ship); // relative path written, resolved again
         QCOMPARE(t.headings.size(), s.headings.size());
         for (std::size_t i = 0; i < s.headings.size(); ++i)
@@ -100,6 +112,18 @@ private slots:
             << "hydro.gap_damping";
         QTest::newRow("statistic")
             << QString::fromStdString(minimal(R"(,"statistic":"max")")) << "statistic";
+        QTest::newRow("crane sides empty")
+            << QString::fromStdString(minimal(R"(,"crane":{"sides":[]})")) << "crane.sides";
+        QTest::newRow("crane side aft")
+            << QString::fromStdString(minimal(R"(,"crane":{"sides":["aft"]})")) << "crane.sides";
+        QTest::newRow("crane outreach reversed")
+            << QString::fromStdString(minimal(R"(,"crane":{"outreach_m":[6,2]})"))
+            << "crane.outreach_m";
+        QTest::newRow("crane tip not a point")
+            << QString::fromStdString(minimal(R"(,"crane":{"tip_m":[1,2]})")) << "crane.tip_m";
+        QTest::newRow("crane pedestal NaN")
+            << QString::fromStdString(minimal(R"(,"crane":{"pedestal_m":[0,"x",1]})"))
+            << "crane.pedestal_m";
     }
     void badInputNamesTheKey()
     {
@@ -124,9 +148,9 @@ private slots:
         QCOMPARE(s.hydro.gapDamping, 0.0); // off by default
         s.hydro.gapDamping = 0.05;
         const StudySetup setup = prepareStudy(s);
-        QCOMPARE(setup.hydroOptions(true, true).gapDamping, 0.05);
-        QCOMPARE(setup.hydroOptions(true).gapDamping, 0.0);
-        QCOMPARE(setup.hydroOptions(false).gapDamping, 0.0);
+        QCOMPARE(setup.hydroOptions(HydroProblem::Pair).gapDamping, 0.05);
+        QCOMPARE(setup.hydroOptions(HydroProblem::ShipAlone).gapDamping, 0.0);
+        QCOMPARE(setup.hydroOptions(HydroProblem::BoatAlone).gapDamping, 0.0);
     }
     void missingFileIsAFileError()
     {

@@ -1,0 +1,184 @@
+#include "study/study_motions.h"
+
+#include "base/error.h"
+#include "base/units.h"
+#include "motion/alongside.h"
+#include "motion/vessel_model.h"
+#include "ops/cell_flags.h"
+
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <limits>
+
+namespace davit {
+
+ConfigurationSystems makeConfigurationSystems(const StudySetup& s, const HydroDatabase& pairDb,
+                                              const HydroDatabase& shipAlone,
+                                              const HydroDatabase& boatAlone,
+                                              std::vector<std::string>& warnings)
+{
+    VesselModelOptions vo;
+    vo.rho = s.study.rho;
+    vo.g = s.study.g;
+    ConfigurationSystems sys;
+    auto body = [&](const StudyVessel& v, const HydroDatabase& db, int index) {
+        VesselDynamics d = makeVesselDynamics(v.vessel, v.prepared.buoyancy, db, index, vo);
+        for (auto& w : d.warnings)
+            warnings.push_back(v.vessel.name + ": " + w);
+        return d.body;
+    };
+    sys.pair.hydro = &pairDb;
+    sys.pair.bodies = {body(s.ship, pairDb, 0), body(s.boat, pairDb, 1)};
+    // The boat's lines/fenders/helm hold it alongside: the same coupling in both configurations.
+    const Vessel& boat = s.boat.vessel;
+    if (!boat.alongsideStiffness.isZero() || !boat.alongsideDamping.isZero()) {
+        sys.pair.couplingStiffness = alongsideCoupling(
+            boat.alongsideStiffness, Eigen::Vector3d::Zero(), s.boatPosition, s.boatYaw);
+        sys.pair.couplingDamping = alongsideCoupling(boat.alongsideDamping, Eigen::Vector3d::Zero(),
+                                                     s.boatPosition, s.boatYaw);
+    }
+    sys.aloneDatabase =
+        std::make_shared<HydroDatabase>(combineWithoutInteraction(shipAlone, boatAlone));
+    sys.alone.hydro = sys.aloneDatabase.get();
+    sys.alone.bodies = {body(s.ship, shipAlone, 0), body(s.boat, boatAlone, 0)};
+    // Free-floating: no coupling at all (the boat keeps its own external restraints).
+    sys.free = sys.alone;
+    // Alone, the ship is the ship without the boat: the lines' reaction on it (a 7 t boat on a
+    // 3700 t ship) is left out (rows 1-6 zero), so that its motions are exactly those of the
+    // ship alone; the boat is held relative to that ship motion.
+    sys.alone.couplingStiffness = sys.pair.couplingStiffness;
+    sys.alone.couplingDamping = sys.pair.couplingDamping;
+    if (sys.alone.couplingStiffness.size())
+        sys.alone.couplingStiffness.topRows(6).setZero();
+    if (sys.alone.couplingDamping.size())
+        sys.alone.couplingDamping.topRows(6).setZero();
+    return sys;
+}
+
+std::uint8_t motionFlags(const MotionSolution& m, double speed)
+{
+    std::uint8_t f = 0;
+    if (m.extrapolated)
+        f |= MotionFlag::Extrapolated;
+    if (m.belowGrid)
+        f |= MotionFlag::BelowGrid;
+    // At zero speed the diffraction at ω is exact (ω_e = ω); at speed it is an approximation.
+    if (speed > 0.0 && !m.encounterScattering)
+        f |= MotionFlag::WaveFrequencyDiffraction;
+    if (m.restraintGoverned)
+        f |= MotionFlag::RestraintGoverned;
+    return f;
+}
+
+CellMotions solveCells(const MotionSystem& base, const Study& study, const SeaCondition& sea,
+                       Feedback& feedback, double progressFrom, double progressTo,
+                       bool singularIsNaN)
+{
+    const int ns = static_cast<int>(study.speeds.size());
+    const int nh = static_cast<int>(study.headings.size());
+    const int nw = static_cast<int>(study.omegas.size());
+    CellMotions out;
+    out.xi.resize(static_cast<std::size_t>(ns * nh * nw));
+    out.elevation.assign(out.xi.size(), std::complex<double>(0.0, 0.0));
+    out.flags.assign(out.xi.size(), 0);
+    out.probeOmegas = tailProbeFrequencies(study.omegas.back());
+    const int np = static_cast<int>(out.probeOmegas.size());
+    out.probeXi.resize(static_cast<std::size_t>(ns * nh * np));
+    out.probeElevation.assign(out.probeXi.size(), std::complex<double>(0.0, 0.0));
+    const bool hasField = !base.hydro->fieldPoints.empty();
+    const auto spectrum = [&](double w) { return sea.spectrum.density(w); };
+    int done = 0;
+    std::atomic<bool> stop{false}; // cancelled, or a cell failed: the other threads skip
+    // No exception may leave the parallel region (std::terminate): the first one is kept, with
+    // the cell it came from, and rethrown after the loop.
+    std::exception_ptr failure;
+    std::string failedCell;
+    // Called inside a catch handler: std::current_exception() is the one being handled.
+    const auto keepFailure = [&](double speed, int ih, double omega) {
+#pragma omp critical(davit_pipeline_failure)
+        if (!failure) {
+            failure = std::current_exception();
+            char buf[128];
+            // ω = 0: the failure came from the roll-damping linearisation (every ω).
+            std::snprintf(buf, sizeof buf,
+                          omega > 0.0 ? "%.4g kn, μ = %.4g°, ω = %.4g rad/s" : "%.4g kn, μ = %.4g°",
+                          msToKnots(speed), radToDeg(study.headings[static_cast<std::size_t>(ih)]),
+                          omega);
+            failedCell = buf;
+        }
+        stop = true;
+    };
+#pragma omp parallel for collapse(2) schedule(dynamic)
+    for (int is = 0; is < ns; ++is)
+        for (int ih = 0; ih < nh; ++ih) {
+            if (stop.load(std::memory_order_relaxed))
+                continue;
+            const double speed = study.speeds[static_cast<std::size_t>(is)];
+            double omega = 0.0;
+            try {
+                MotionSystem sys = base;
+                // Two sweeps so that coupled bodies see each other's linearised damping.
+                for (int sweep = 0; sweep < (sys.bodies.size() > 1 ? 2 : 1); ++sweep)
+                    for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
+                        if (sys.bodies[static_cast<std::size_t>(b)].viscousDamping)
+                            linearizeRollDamping(sys, b, speed, ih, study.omegas, spectrum);
+                for (int iw = 0; iw < nw; ++iw) {
+                    const std::size_t c = (static_cast<std::size_t>(is) * nh + ih) * nw + iw;
+                    omega = study.omegas[static_cast<std::size_t>(iw)];
+                    const MotionSolution m = solveMotions(sys, speed, ih, omega);
+                    out.xi[c] = m.xi;
+                    out.flags[c] = motionFlags(m, speed);
+                    if (hasField)
+                        out.elevation[c] = freeSurfaceElevation(sys, m, 0).total();
+                }
+                for (int k = 0; k < np; ++k) {
+                    const std::size_t c = (static_cast<std::size_t>(is) * nh + ih) * np + k;
+                    omega = out.probeOmegas[static_cast<std::size_t>(k)];
+                    const MotionSolution m = solveMotions(sys, speed, ih, omega);
+                    out.probeXi[c] = m.xi;
+                    if (hasField)
+                        out.probeElevation[c] = freeSurfaceElevation(sys, m, 0).total();
+                }
+            } catch (const NumericalError&) {
+                if (singularIsNaN) {
+                    // The whole (speed, heading) cell: its damping linearisation spans every ω.
+                    const std::size_t c0 = (static_cast<std::size_t>(is) * nh + ih) * nw;
+                    const double nan = std::numeric_limits<double>::quiet_NaN();
+                    for (int iw = 0; iw < nw; ++iw) {
+                        out.xi[c0 + iw] = Eigen::VectorXcd::Constant(base.nModes(), {nan, nan});
+                        out.elevation[c0 + iw] = {nan, nan};
+                        out.flags[c0 + iw] = 0;
+                    }
+                    const std::size_t p0 = (static_cast<std::size_t>(is) * nh + ih) * np;
+                    for (int k = 0; k < np; ++k) {
+                        out.probeXi[p0 + k] = Eigen::VectorXcd::Constant(base.nModes(), {nan, nan});
+                        out.probeElevation[p0 + k] = {nan, nan};
+                    }
+                } else {
+                    keepFailure(speed, ih, omega);
+                }
+            } catch (...) {
+                keepFailure(speed, ih, omega);
+            }
+#pragma omp critical(davit_pipeline_progress)
+            {
+                ++done;
+                feedback.progress(progressFrom + (progressTo - progressFrom) * done / (ns * nh));
+                if (feedback.isCancelled())
+                    stop = true;
+            }
+        }
+    if (failure) {
+        try {
+            std::rethrow_exception(failure);
+        } catch (const NumericalError& e) {
+            throw NumericalError("the motions failed at " + failedCell + ": " + e.problem(),
+                                 e.value(), e.limit(), e.fix());
+        }
+    }
+    feedback.checkCancelled();
+    return out;
+}
+
+} // namespace davit

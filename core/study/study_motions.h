@@ -1,0 +1,73 @@
+#pragma once
+// The motions stage of the study pipeline (study/pipeline.h): the motion systems of the three
+// configurations (ops/lar_parameters.h) and their solution at every speed x heading x wave
+// frequency, with the doubts of each solution (ops/cell_flags.h MotionFlag).
+//
+// Configurations, each a two-body MotionSystem (ship = body 0, boat = body 1, study axes):
+//   pair           the coupled panel solution; the boat's alongside lines (motion/alongside.h)
+//                  couple ship and boat;
+//   alone          the two single-body solutions without hydrodynamic interaction
+//                  (combineWithoutInteraction), the lines kept on the boat only (rows 1-6 of
+//                  the coupling zero: the ship moves exactly as it does alone, the 7 t boat's
+//                  reaction on a 3700 t ship left out) — "no interaction (boat held by its lines)";
+//   free_floating  the same without any coupling: the boat floats free, held only by its own
+//                  external restraints (Vessel::externalStiffness, e.g. the helm).
+// Field point 0 of the alone and free-floating systems is the ship-alone one (η below P).
+
+#include "base/feedback.h"
+#include "hydro/hydro_result.h"
+#include "motion/motion_system.h"
+#include "ops/lar_statistics.h"
+#include "study/setup.h"
+
+#include <Eigen/Core>
+
+#include <complex>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace davit {
+
+struct ConfigurationSystems {
+    MotionSystem pair, alone, free;
+    std::shared_ptr<HydroDatabase> aloneDatabase; ///< the two alone databases, block diagonal
+};
+
+/// The three systems over the panel solutions (kept by the caller: the systems point into
+/// them). Vessel-model warnings are appended to `warnings`.
+ConfigurationSystems makeConfigurationSystems(const StudySetup& setup, const HydroDatabase& pair,
+                                              const HydroDatabase& shipAlone,
+                                              const HydroDatabase& boatAlone,
+                                              std::vector<std::string>& warnings);
+
+/// Motions of every cell of one system: per speed and heading the amplitude-dependent roll
+/// damping of each body is linearised for the sea (long-crested spectrum of the mean
+/// direction), then the equations are solved at every wave frequency.
+struct CellMotions {
+    std::vector<Eigen::VectorXcd> xi;            ///< per cell (is·nh + ih)·nw + iw
+    std::vector<std::complex<double>> elevation; ///< η at field point 0 (0 without one)
+    /// MotionFlag bits per cell: Extrapolated, BelowGrid, WaveFrequencyDiffraction (at speed,
+    /// without the encounter-frequency scattering), RestraintGoverned.
+    std::vector<std::uint8_t> flags;
+    /// The same system at the tail probe frequencies above the grid (ops/cell_flags.h
+    /// tailProbeFrequencies, with the roll damping linearised on the grid), per
+    /// (is·nh + ih)·nProbes + k, for the truncation estimate only.
+    std::vector<double> probeOmegas;
+    std::vector<Eigen::VectorXcd> probeXi;
+    std::vector<std::complex<double>> probeElevation;
+};
+
+/// Throws NumericalError naming the failed cell, or with `singularIsNaN` sets the motions of
+/// every ω of a (speed, heading) cell whose equations are singular to NaN (the free-floating
+/// boat at ω_e -> 0 without restoring in surge, sway or yaw) and goes on; CancelledError when
+/// cancelled.
+CellMotions solveCells(const MotionSystem& system, const Study& study, const SeaCondition& sea,
+                       Feedback& feedback, double progressFrom, double progressTo,
+                       bool singularIsNaN = false);
+
+/// The MotionFlag bits of one solution at speed U (m/s).
+std::uint8_t motionFlags(const MotionSolution& solution, double speed);
+
+} // namespace davit
