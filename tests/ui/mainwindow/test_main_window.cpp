@@ -4,6 +4,7 @@
 // its transform, background work cancels, charts export.
 
 #include "background_task.h"
+#include "crane_editor.h"
 #include "hull_view.h"
 #include "import_hull_dialog.h"
 #include "line_chart.h"
@@ -56,6 +57,7 @@ class TestMainWindow : public QObject {
 private slots:
     void initTestCase();
     void gapUndoSaveReopen();
+    void craneWarningsInEditorAndView();
     void malformedHullLeavesStudyUnchanged();
     void importHullWithTransform();
     void backgroundTaskCancels();
@@ -119,6 +121,35 @@ void TestMainWindow::gapUndoSaveReopen()
     QCOMPARE(again.study().placement.gap, 2.0);
     QCOMPARE(davit::studyToJson(again.study()), davit::studyToJson(doc->study()));
     QVERIFY(w.waitIdle(20000));
+}
+
+void TestMainWindow::craneWarningsInEditorAndView()
+{
+    // Issue 17: the demo's tip is over the lifting point (no warning); pinning it at the
+    // frigate's crane_tip point (0, −8.8, 8) — where it stayed before — is 1.6 m from over the
+    // boat: the crane editor and the 3D view say so, and undo clears it again.
+    MainWindow w;
+    w.openStudy(QString::fromStdString(davit::demoStudyPath().string()));
+    QVERIFY(w.waitIdle(60000));
+    auto* crane = w.findChild<davit::ui::CraneEditor*>(QStringLiteral("craneEditor"));
+    QVERIFY(crane);
+    QVERIFY2(crane->warningText().contains(QStringLiteral("over the lifting point")),
+             qPrintable(crane->warningText()));
+    QVERIFY(w.hullView()->warningText().isEmpty());
+    davit::CraneSpec c = w.document()->study().crane;
+    c.pinnedTip = Eigen::Vector3d(0.0, -8.8, 8.0);
+    crane->setCrane(c);
+    emit crane->edited(crane->crane());
+    QVERIFY(w.document()->study().crane.pinnedTip.has_value());
+    QVERIFY(w.waitIdle(60000));
+    QVERIFY2(crane->warningText().contains(QStringLiteral("not over the boat")),
+             qPrintable(crane->warningText()));
+    QVERIFY2(w.hullView()->warningText().contains(QStringLiteral("not over the boat")),
+             qPrintable(w.hullView()->warningText()));
+    w.document()->undoStack()->undo();
+    QVERIFY(!w.document()->study().crane.pinnedTip.has_value());
+    QVERIFY(w.waitIdle(60000));
+    QVERIFY(w.hullView()->warningText().isEmpty());
 }
 
 void TestMainWindow::malformedHullLeavesStudyUnchanged()

@@ -3,6 +3,7 @@
 // offscreen platform (QGuiApplication, no widgets).
 
 #include "polar_painter.h"
+#include "polar_policy.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -78,6 +79,10 @@ private slots:
     void exports();
     void exportErrors();
     void csv();
+    void flagMarksSurviveExports();
+    void comparedPlotsShareARange();
+    void differencesAreDivergingAboutZero();
+    void policyKeepsTheLimitOnTheBar();
     void timing();
 };
 
@@ -287,7 +292,7 @@ void TestPolarPainter::csv()
         const QString line = QString::fromUtf8(f.readLine()).trimmed();
         if (line.startsWith('#'))
             continue;
-        if (line == "speed_kn,heading_deg,value") {
+        if (line == "speed_kn,heading_deg,value,flags") {
             header = true;
             continue;
         }
@@ -295,8 +300,170 @@ void TestPolarPainter::csv()
     }
     QVERIFY(header);
     QCOMPARE(data.size(), 7 * 24); // every speed x heading cell
-    QCOMPARE(data.first(), QStringLiteral("0,0,0"));
-    QCOMPARE(data.last(), QStringLiteral("12,345,0.25"));
+    QCOMPARE(data.first(), QStringLiteral("0,0,0,"));
+    QCOMPARE(data.last(), QStringLiteral("12,345,0.25,"));
+    // A flagged cell names its flags in the last column (ops/cell_flags.h names).
+    g.flags.assign(7 * 24, 0);
+    g.flags[1] = 0x80 | 0x01; // truncated_spectrum, omega_e_above_grid
+    QVERIFY2(davit::ui::exportPolarCsv(g, path, &err), qPrintable(err));
+    QFile f2(path);
+    QVERIFY(f2.open(QIODevice::ReadOnly | QIODevice::Text));
+    QVERIFY(QString::fromUtf8(f2.readAll())
+                .contains(QStringLiteral("\n0,15,0,omega_e_above_grid;truncated_spectrum\n")));
+}
+
+namespace {
+/// An image of an exported file: PNG as written, SVG rendered back at its own size.
+QImage raster(const QString& path)
+{
+    if (path.endsWith(QLatin1String(".svg"))) {
+        QSvgRenderer r(path);
+        QImage img(r.viewBox().size(), QImage::Format_ARGB32); // 1 px per user unit
+        img.fill(Qt::white);
+        QPainter p(&img);
+        r.render(&p);
+        return img;
+    }
+    return QImage(path);
+}
+} // namespace
+
+void TestPolarPainter::flagMarksSurviveExports()
+{
+    // Every cell 1.0 on a fixed range [0, 1] (yellow, the top of viridis); cell (3, 7) flagged.
+    // (Cells off the 30° spokes and the speed rings, which are drawn lighter over the cells.)
+    // In the PNG and in the SVG rendered back, the flagged cell's middle is the black mark, an
+    // unflagged cell's middle its fill colour, and a ring 1.2 mark radii out is the fill again.
+    QTemporaryDir dir;
+    PolarGrid g = makeGrid();
+    g.values.setConstant(1.0);
+    g.flags.assign(7 * 24, 0);
+    g.flags[3 * 24 + 7] = 0x80;
+    PolarPaintOptions o;
+    o.valueMin = 0.0;
+    o.valueMax = 1.0;
+    const QColor fill = PolarPainter::colour(1.0, davit::ui::ColourMap::Sequential);
+    const QRectF rect(0, 0, 1000, 820);
+    const QPointF flagged = PolarPainter::cellCentre({3, 7}, rect, g, o);
+    const QPointF plain = PolarPainter::cellCentre({3, 9}, rect, g, o);
+    const double m = PolarPainter::flagMarkRadius({3, 7}, rect, g, o);
+    QVERIFY(m >= 3.0); // a visible mark at this size
+    for (const char* name : {"flags.png", "flags.svg"}) {
+        QString err;
+        const QString path = dir.filePath(QLatin1String(name));
+        QVERIFY2(davit::ui::exportPolar(g, path, &err, o), qPrintable(err));
+        const QImage img = raster(path);
+        QCOMPARE(img.size(), QSize(1000, 820));
+        const QColor mark = img.pixelColor(flagged.toPoint());
+        QVERIFY2(mark.red() < 40 && mark.green() < 40 && mark.blue() < 40,
+                 qPrintable(QStringLiteral("%1: mark pixel %2").arg(name, mark.name())));
+        QVERIFY2(near(img.pixelColor(plain.toPoint()), fill, 8),
+                 qPrintable(QStringLiteral("%1: plain cell %2")
+                                .arg(name, img.pixelColor(plain.toPoint()).name())));
+        // Half-way between the black disc's edge and the cell's edge along the radius.
+        const QPointF out =
+            flagged + (flagged - PolarPainter::layout(rect, g, o).centre) /
+                          QLineF(PolarPainter::layout(rect, g, o).centre, flagged).length() *
+                          (1.6 * m);
+        QVERIFY2(near(img.pixelColor(out.toPoint()), fill, 8),
+                 qPrintable(QStringLiteral("%1: beside the mark %2")
+                                .arg(name, img.pixelColor(out.toPoint()).name())));
+    }
+    // Without flags no mark: the same pixel is the fill.
+    g.flags.clear();
+    QImage img(1000, 820, QImage::Format_ARGB32);
+    {
+        QPainter p(&img);
+        PolarPainter::paint(p, rect, g, o);
+    }
+    QVERIFY(near(img.pixelColor(flagged.toPoint()), fill, 8));
+}
+
+void TestPolarPainter::comparedPlotsShareARange()
+{
+    // Boat roll of the issue: alone 0..8°, interaction 0..26°. With the policy both span 0..26,
+    // so the cell of 8° has the same colour in both exports, colour(8/26) (not colour(1)).
+    QTemporaryDir dir;
+    PolarGrid alone = makeGrid(), inter = makeGrid();
+    alone.configuration = "alone";
+    alone.parameter = inter.parameter = "boat_roll";
+    alone.values(2, 5) = 8.0;
+    inter.values(2, 5) = 8.0;
+    inter.values(5, 10) = 26.0;
+    const std::vector<PolarGrid> run = {alone, inter};
+    const auto pa = davit::ui::colourPartners(run[0], run);
+    const auto pi = davit::ui::colourPartners(run[1], run);
+    QCOMPARE(int(pa.size()), 1);
+    QCOMPARE(pa[0], &run[1]);
+    const PolarPaintOptions oa = davit::ui::colourPolicy(run[0], pa);
+    const PolarPaintOptions oi = davit::ui::colourPolicy(run[1], pi);
+    QCOMPARE(oa.valueMin, 0.0);
+    QCOMPARE(oa.valueMax, 26.0);
+    QCOMPARE(oi.valueMax, 26.0);
+    const QRectF rect(0, 0, 1000, 820);
+    const QPoint cell = PolarPainter::cellCentre({2, 5}, rect, alone, oa).toPoint();
+    const QColor want = PolarPainter::colour(8.0 / 26.0, davit::ui::ColourMap::Sequential);
+    QString err;
+    QVERIFY2(davit::ui::exportPolar(run[0], dir.filePath("a.png"), &err, oa), qPrintable(err));
+    QVERIFY2(davit::ui::exportPolar(run[1], dir.filePath("i.png"), &err, oi), qPrintable(err));
+    const QColor a = QImage(dir.filePath("a.png")).pixelColor(cell);
+    const QColor i = QImage(dir.filePath("i.png")).pixelColor(cell);
+    QVERIFY2(near(a, want, 6) && near(i, want, 6),
+             qPrintable(QStringLiteral("alone %1, interaction %2, expected %3")
+                            .arg(a.name(), i.name(), want.name())));
+    // The free-floating grid takes the pair's range widened to its own values.
+    PolarGrid free = makeGrid();
+    free.parameter = "boat_roll";
+    free.configuration = "free_floating";
+    free.values(1, 1) = 40.0;
+    const std::vector<PolarGrid> three = {alone, inter, free};
+    QCOMPARE(int(davit::ui::colourPartners(three[2], three).size()), 2);
+    QCOMPARE(davit::ui::colourPolicy(three[2], davit::ui::colourPartners(three[2], three)).valueMax,
+             40.0);
+    QCOMPARE(davit::ui::colourPolicy(three[0], davit::ui::colourPartners(three[0], three)).valueMax,
+             26.0);
+}
+
+void TestPolarPainter::differencesAreDivergingAboutZero()
+{
+    // interaction − alone of −2, 0 and +1: white at 0 (ColorBrewer RdBu centre 247,247,247),
+    // the blue end at −2 (the range is ±2), half-way to red at +1, in the exported PNG.
+    QTemporaryDir dir;
+    PolarGrid d = makeGrid();
+    d.configuration = "difference";
+    d.values(2, 5) = -2.0;
+    d.values(4, 9) = 1.0;
+    const PolarPaintOptions o = davit::ui::colourPolicy(d);
+    QCOMPARE(o.colourMap, davit::ui::ColourMap::Diverging);
+    QCOMPARE(o.valueMin, -2.0);
+    QCOMPARE(o.valueMax, 2.0);
+    QString err;
+    const QString path = dir.filePath("d.png");
+    QVERIFY2(davit::ui::exportPolar(d, path, &err, o), qPrintable(err));
+    const QImage img(path);
+    const QRectF rect(0, 0, 1000, 820);
+    const auto at = [&](int s, int h) {
+        return img.pixelColor(PolarPainter::cellCentre({s, h}, rect, d, o).toPoint());
+    };
+    QVERIFY2(near(at(3, 17), QColor(247, 247, 247), 6), qPrintable(at(3, 17).name()));
+    QVERIFY2(near(at(2, 5), QColor(33, 102, 172), 6), qPrintable(at(2, 5).name()));
+    QVERIFY2(near(at(4, 9), PolarPainter::colour(0.75, davit::ui::ColourMap::Diverging), 6),
+             qPrintable(at(4, 9).name()));
+    QVERIFY(at(4, 9).red() > at(4, 9).blue()); // positive: red side
+}
+
+void TestPolarPainter::policyKeepsTheLimitOnTheBar()
+{
+    // A limit within twice the largest value is taken into the range; a farther one is not
+    // (the bar marks it at its end, "above the scale").
+    PolarGrid g = makeGrid();
+    g.values(1, 1) = 1.0;
+    g.limit = 1.5;
+    QCOMPARE(davit::ui::colourPolicy(g).valueMax, 1.5);
+    g.limit = 5.0;
+    QCOMPARE(davit::ui::colourPolicy(g).valueMax, 1.0);
+    g.limit = 0.5;
+    QCOMPARE(davit::ui::colourPolicy(g).valueMax, 1.0);
 }
 
 void TestPolarPainter::timing()
