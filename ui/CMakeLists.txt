@@ -7,6 +7,7 @@ set(CMAKE_AUTORCC ON)
 
 set(DAVIT_PLOT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/polar_painter.cpp
                        ${CMAKE_CURRENT_SOURCE_DIR}/polar_painter.h
+                       ${CMAKE_CURRENT_SOURCE_DIR}/polar_export.cpp
                        ${CMAKE_CURRENT_SOURCE_DIR}/polar_policy.cpp
                        ${CMAKE_CURRENT_SOURCE_DIR}/polar_policy.h)
 add_library(davit_plot STATIC ${DAVIT_PLOT_SOURCES})

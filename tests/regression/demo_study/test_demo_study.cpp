@@ -1,7 +1,9 @@
 // The demo study end to end (issue 8: polar CSVs with every speed x heading cell, finite, in the
 // stated units; issue 9: a second run with the same cache solves no panel problem and gives
 // identical results; changing only the sea state solves no panel problem either; issue 16:
-// the interaction results at speed are physically plausible).
+// the interaction results at speed are physically plausible; issue 17: parameter 2 takes the
+// ship's surface below the tip in both configurations, flags, crane and operability reach
+// summary.json and the files).
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -10,6 +12,11 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "base/feedback.h"
+#include "ops/lar_statistics.h"
+#include "study/pipeline.h"
+#include "study/study.h"
 
 #include <cmath>
 
@@ -56,8 +63,8 @@ QMap<QPair<double, double>, double> readCsv(const QString& path, QString* unit =
             header = true;
             continue;
         }
-        const QStringList parts = line.split(QLatin1Char(','));
-        if (parts.size() == 3)
+        const QStringList parts = line.split(QLatin1Char(',')); // speed, heading, value, flags
+        if (parts.size() == 4)
             cells.insert({parts[0].toDouble(), parts[1].toDouble()}, parts[2].toDouble());
     }
     return cells;
@@ -116,6 +123,54 @@ private slots:
                 QVERIFY(QFile::exists(base + QStringLiteral(".png")));
                 QVERIFY(QFile::exists(base + QStringLiteral(".svg")));
             }
+        // Issue 17: the free-floating configuration, the operability maps of every
+        // configuration, and what summary.json says about them.
+        for (const QString& p : kParameters)
+            QVERIFY(QFile::exists(out + QStringLiteral("/polar/") + p +
+                                  QStringLiteral("_free_floating.csv")));
+        const QJsonArray operability = r.summary.value(QStringLiteral("operability")).toArray();
+        QCOMPARE(operability.size(), 3);
+        for (const auto& o : operability) {
+            const QJsonObject m = o.toObject();
+            QCOMPARE(m.value(QStringLiteral("statistic")).toString(),
+                     QStringLiteral("significant"));
+            const QString stem = QStringLiteral("/polar/operability_") +
+                                 m.value(QStringLiteral("configuration")).toString();
+            for (const char* ext : {".csv", ".png", ".svg"})
+                QVERIFY2(QFile::exists(out + stem + QLatin1String(ext)), qPrintable(stem));
+            const double f = m.value(QStringLiteral("operable_fraction")).toDouble(-1);
+            QVERIFY(f >= 0.0 && f <= 1.0);
+            QVERIFY(!m.value(QStringLiteral("governing_cells")).toObject().isEmpty());
+        }
+        const QJsonObject crane = r.summary.value(QStringLiteral("crane")).toObject();
+        QVERIFY(crane.value(QStringLiteral("over_the_lifting_point")).toBool());
+        QVERIFY(crane.value(QStringLiteral("warnings")).toArray().isEmpty());
+        QCOMPARE(r.summary.value(QStringLiteral("definitions"))
+                     .toObject()
+                     .value(QStringLiteral("cell_flags"))
+                     .toArray()
+                     .size(),
+                 8);
+        // The RHIB at 12 kn runs at Fn 0.65: its cells are flagged with the reason.
+        bool froude = false;
+        for (const auto& p : r.summary.value(QStringLiteral("parameters")).toArray()) {
+            const QJsonObject g = p.toObject();
+            if (g.value(QStringLiteral("parameter")).toString() != QStringLiteral("boat_roll") ||
+                g.value(QStringLiteral("configuration")).toString() !=
+                    QStringLiteral("interaction"))
+                continue;
+            for (const auto& c : g.value(QStringLiteral("flags"))
+                                     .toObject()
+                                     .value(QStringLiteral("cells"))
+                                     .toArray())
+                if (c.toObject().value(QStringLiteral("speed_kn")).toDouble() == 12.0 &&
+                    c.toObject()
+                        .value(QStringLiteral("reasons"))
+                        .toString()
+                        .contains(QStringLiteral("Froude number 0.6")))
+                    froude = true;
+        }
+        QVERIFY(froude);
         // Roll of a port-starboard symmetric ship alone in exact head seas is zero by symmetry.
         const auto roll = readCsv(out + QStringLiteral("/polar/ship_roll_alone.csv"));
         const auto rollBeam = roll.value({0.0, 90.0});
@@ -173,6 +228,52 @@ private slots:
                 at = 15.0 * h;
             }
         QVERIFY2(at > 90.0 && at < 270.0, qPrintable(QString::number(at)));
+    }
+    void parameterTwoIsTheShipSurface()
+    {
+        // Issue 17: η(P) is the ship-alone surface below the tip in both configurations, so
+        // alone and interaction differ only by the ship's motion (a 7 t boat on a 3700 t ship):
+        // within a few per cent (the issue: "within a few per cent"; 5 % here) in every cell.
+        // Before, the surface in the resonant gap gave 3.3 m/s with interaction vs 1.39 alone.
+        const QString polar = m_dir.filePath(QStringLiteral("run1/polar/"));
+        const QString p2 = QStringLiteral("crane_tip_vertical_velocity_rel_surface");
+        const auto a = readCsv(polar + p2 + QStringLiteral("_alone.csv"));
+        const auto i = readCsv(polar + p2 + QStringLiteral("_interaction.csv"));
+        QCOMPARE(a.size(), 13 * 24);
+        double worst = 0.0;
+        for (auto it = a.begin(); it != a.end(); ++it) {
+            const double x = it.value(), y = i.value(it.key());
+            worst = std::max(worst, std::abs(y - x) / std::max(x, y));
+        }
+        qInfo("parameter 2, interaction vs alone: largest relative difference %.2f %%",
+              100 * worst);
+        QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+        // The transfer functions (kept stage 1 of an in-process run from the same cache): the
+        // response spectrum S |H|² of parameter 2 peaks inside the ω grid in every cell, and
+        // no cell of it is flagged truncated (the gap resonance climbed to 16 (m/s)/m at the
+        // grid's top, 2.0 rad/s, before).
+        davit::PipelineOptions o;
+        o.cachePath = cache().toStdString();
+        davit::Feedback fb;
+        const davit::StudyResults r = davit::runStudy(davit::readStudy(kDemo.toStdString()), o, fb);
+        QCOMPARE(r.solverCalls, 0);
+        const davit::SeaCondition sea = davit::studySeaCondition(r.setup.study);
+        const auto p = davit::LarParameter::CraneTipVerticalVelocityRelSurface;
+        double topH = 0.0;
+        for (const auto c : {davit::Configuration::Alone, davit::Configuration::Interaction})
+            for (int s = 0; s < r.transfer.nSpeeds(); ++s)
+                for (int h = 0; h < r.transfer.nHeadings(); ++h) {
+                    const std::vector<double> S =
+                        davit::larResponseSpectrum(r.transfer, sea, c, p, s, h);
+                    const auto peak = std::max_element(S.begin(), S.end()) - S.begin();
+                    QVERIFY2(peak + 1 < static_cast<long>(S.size()),
+                             qPrintable(QString("cell %1,%2 peaks at the top").arg(s).arg(h)));
+                    QVERIFY(!r.statistics.doubts[davit::index(c)][davit::index(p)].at(s, h).has(
+                        davit::CellFlag::TruncatedSpectrum));
+                    topH = std::max(topH,
+                                    std::abs(r.transfer.at(c, p, s, h, r.transfer.nOmegas() - 1)));
+                }
+        qInfo("parameter 2: largest |H| at the grid's top %.2f (m/s)/m", topH);
     }
     void secondRunComesFromTheCache()
     {
