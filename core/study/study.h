@@ -19,7 +19,7 @@
 //                    "yaw_deg": 0.0 },             // boat heading relative to the ship
 //     "crane": { "sides": ["starboard", "port"],   // sides the crane serves
 //                "pedestal_m": [0, 5.8, 6.0],      // slewing axis (x, |y|, z), ship axes
-//                "outreach_m": [2.0, 6.0],         // horizontal reach from the axis, min..max
+//                "outreach_m": [2.0, 6.0],         // horizontal reach from the axis (max null: none)
 //                "tip_height_m": 8.0,              // z of the crane tip
 //                "tip_m": [x, y, z] },             // optional: pins the tip there
 //     "environment": { "rho_kg_m3": 1025.0, "g_m_s2": 9.80665 },
