@@ -175,9 +175,10 @@ Vector6cd block(const Eigen::VectorXcd& xi, int body)
 /// Version of the recipes below and of the code behind motions, statistics and grids: bump it
 /// when solveCells / the motion model / the statistics compute differently for the same inputs
 /// (a cached result of the old code would otherwise be reused).
-constexpr int kResultRecipeVersion = 4; // 2: roll damping per frequency; alone = lines kept;
+constexpr int kResultRecipeVersion = 5; // 2: roll damping per frequency; alone = lines kept;
                                         // 3: encounter-frequency scattering (issue 16);
-                                        // 4: η(P) of the ship alone in every configuration, the
+                                        // 4: appendage lift stiffness (issue 16);
+                                        // 5: η(P) of the ship alone in every configuration, the
                                         // crane tip over the boat, free-floating configuration,
                                         // motion flags and cell flags (issue 17)
 
@@ -195,7 +196,7 @@ std::string motionKey(const std::string& panelKey, const MotionSystem& sys,
     bool seaDependent = false;
     for (const MotionBody& b : sys.bodies) {
         h.field("body").add(b.name).add(b.mass).add(b.stiffness).add(b.externalStiffness);
-        h.add(b.externalDamping).add(b.length).add(b.rollVelocityAmplitude);
+        h.add(b.externalDamping).add(b.liftStiffness).add(b.length).add(b.rollVelocityAmplitude);
         h.add(static_cast<bool>(b.viscousDamping));
         seaDependent = seaDependent || static_cast<bool>(b.viscousDamping);
     }
