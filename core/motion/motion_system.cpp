@@ -147,17 +147,15 @@ MotionSolution solveMotions(const MotionSystem& sys, double speed, int heading, 
     if (!s.xi.allFinite())
         throw NumericalError("the motion solution is not finite",
                              "ω = " + std::to_string(omega) + " rad/s");
-    // Restraint-governed: for sway or yaw of some body the restraint stiffness (external and
-    // coupling, i.e. the total minus the hydrostatic and the appendage lift part) exceeds the
-    // inertia ω_e² (M + A).
-    for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
+    // Restraint-governed, per body: its own external stiffness (autopilot, helm) in sway or yaw
+    // exceeds the inertia ω_e² (M + A) of that mode. The coupling (lines) is left out.
+    for (int b = 0; b < static_cast<int>(sys.bodies.size()) && b < 32; ++b)
         for (int j : {1, 5}) {
             const int i = 6 * b + j;
-            const MotionBody& body = sys.bodies[static_cast<std::size_t>(b)];
-            const double restraint = eq.stiffness(i, i) - body.stiffness(j, j) -
-                                     speed * speed * body.liftStiffness(j, j);
+            const double restraint =
+                sys.bodies[static_cast<std::size_t>(b)].externalStiffness(j, j);
             if (std::abs(restraint) > w * w * std::abs(eq.mass(i, i) + eq.addedMass(i, i)))
-                s.restraintGoverned = true;
+                s.restraintGoverned |= std::uint32_t{1} << b;
         }
     return s;
 }

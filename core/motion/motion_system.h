@@ -20,8 +20,10 @@
 // flagged `extrapolated`.
 // Modes without hydrostatic restoring (surge, sway, yaw) are held near ω_e = 0 only by the
 // restraints of the model: external stiffness/damping of each vessel (autopilot, helm) and the
-// coupling (the boat's alongside lines, motion/alongside.h); a solution where they outweigh the
-// inertia of sway or yaw is flagged `restraintGoverned`.
+// coupling (the boat's alongside lines, motion/alongside.h). A solution where a body's own
+// external stiffness in sway or yaw outweighs its inertia ω_e² (M + A) there is flagged in
+// `restraintGoverned` (bit b for body b): the result follows springs that stand for control.
+// The coupling does not count: the lines are the modelled physics of lying alongside.
 
 #include "base/feedback.h"
 #include "hydro/hydro_result.h"
@@ -30,6 +32,7 @@
 #include <Eigen/Core>
 
 #include <complex>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -80,7 +83,9 @@ struct MotionSolution {
     bool extrapolated = false;        ///< ω or ω_e outside the computed range
     bool belowGrid = false;           ///< |ω_e| between 0 and the lowest computed frequency
     bool encounterScattering = false; ///< diffraction from the ω_e scattering (header)
-    bool restraintGoverned = false;   ///< sway or yaw held by restraints more than by inertia
+    /// Bit b (b < 32): body b's sway or yaw held by its external_stiffness more than by its
+    /// inertia ω_e² (M_jj + A_jj), A the effective speed-corrected added mass at |ω_e|.
+    std::uint32_t restraintGoverned = 0;
 };
 
 /// Solves the equations of motion at speed U (m/s), heading index (database), wave frequency

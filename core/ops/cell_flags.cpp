@@ -42,7 +42,8 @@ std::string percent(double share)
 }
 
 /// The shares of m0 carried by the motion-flagged frequencies of one cell, and the
-/// direction-summed |H|² for the tail estimate.
+/// direction-summed |H|² for the tail estimate. Bit 3 (restraint) counts where any of the
+/// `restraint` bits (the parameter's vessels: RestraintGoverned, RestraintGovernedBoat) is set.
 struct CellSums {
     double m0 = 0.0;
     std::array<double, 5> flagged{}; ///< per MotionFlag bit 0..4
@@ -50,7 +51,8 @@ struct CellSums {
 };
 
 CellSums cellSums(const LarTransferFunctions& tf, const std::vector<double>& qs, int c, int p,
-                  int s, const std::vector<int>& directions, const std::vector<double>& dirW)
+                  int s, const std::vector<int>& directions, const std::vector<double>& dirW,
+                  std::uint8_t restraint)
 {
     CellSums out;
     out.absH2.assign(tf.omegas.size(), 0.0);
@@ -64,7 +66,9 @@ CellSums cellSums(const LarTransferFunctions& tf, const std::vector<double>& qs,
             out.absH2[i] += dirW[j] * a;
             const double e = dirW[j] * qs[i] * a;
             out.m0 += e;
-            const std::uint8_t f = fl.empty() ? 0 : fl[base + i];
+            std::uint8_t f = fl.empty() ? 0 : fl[base + i];
+            f = static_cast<std::uint8_t>((f & ~MotionFlag::RestraintGoverned) |
+                                          ((f & restraint) ? MotionFlag::RestraintGoverned : 0));
             for (int b = 0; b < 5; ++b)
                 if (f & (1u << b))
                     out.flagged[static_cast<std::size_t>(b)] += e;
@@ -101,7 +105,7 @@ const std::array<CellFlagInfo, kCellFlagCount>& cellFlagInfos()
         {CellFlag::WaveFrequencyDiffraction, "wave_frequency_diffraction",
          "zero-speed diffraction at ω instead of the encounter-frequency scattering"},
         {CellFlag::RestraintGoverned, "restraint_governed",
-         "sway or yaw held by restraints (lines, external stiffness) more than by inertia"},
+         "sway or yaw held by its external restraints (autopilot, helm) more than by inertia"},
         {CellFlag::GapResonance, "gap_resonance",
          "response dominated by the gap-resonance band (potential-flow gap resonance)"},
         {CellFlag::FroudeAboveRange, "froude_above_range",
@@ -278,6 +282,9 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
             g.cells.resize(static_cast<std::size_t>(ns) * nh);
             const Vessels v = vesselsOf(static_cast<LarParameter>(p));
             const bool ship = v != Vessels::Boat, boat = v != Vessels::Ship;
+            const auto restraintBits =
+                static_cast<std::uint8_t>((ship ? MotionFlag::RestraintGoverned : 0) |
+                                          (boat ? MotionFlag::RestraintGovernedBoat : 0));
             const Eigen::MatrixXd& shipRoll =
                 st.rms[static_cast<std::size_t>(c)][index(LarParameter::ShipRoll)];
             const Eigen::MatrixXd& boatRoll =
@@ -286,7 +293,7 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                 for (int h = 0; h < nh; ++h) {
                     CellDoubt& d = g.at(s, h);
                     const CellSums sum = cellSums(tf, qs, c, p, s, map[static_cast<std::size_t>(h)],
-                                                  sea.spreading.weights);
+                                                  sea.spreading.weights, restraintBits);
                     const double m0 = sum.m0;
                     auto share = [&](int b) { return m0 > 0.0 ? sum.flagged[b] / m0 : 0.0; };
                     d.shareAboveGrid = share(0);
@@ -384,7 +391,7 @@ std::vector<std::string> cellDoubtReasons(const CellDoubt& d)
         r.push_back("zero-speed diffraction at ω (no ω_e scattering) for " +
                     percent(d.shareWaveFrequencyDiffraction) + " of m0");
     if (d.has(CellFlag::RestraintGoverned))
-        r.push_back("sway/yaw held by restraints more than by inertia for " +
+        r.push_back("sway/yaw held by external restraints more than by inertia for " +
                     percent(d.shareRestraint) + " of m0");
     if (d.has(CellFlag::GapResonance))
         r.push_back(percent(d.shareGapBand) + " of m0 in the gap-resonance band (gap surface > " +

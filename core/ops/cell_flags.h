@@ -14,8 +14,12 @@
 //                            the ω -> 0 limits) for more than 5 % of m0;
 //   wave_frequency_diffraction  the encounter-frequency scattering was missing and the
 //                            zero-speed diffraction at ω served instead, > 5 % of m0;
-//   restraint_governed       sway or yaw held more by restraints (external stiffness, the
-//                            alongside lines) than by inertia, > 5 % of m0 (issue 16);
+//   restraint_governed       sway or yaw of a vessel the parameter depends on held more by its own
+//                            external restraints (external_stiffness: autopilot, helm — springs
+//                            that stand for control, not hydrodynamics) than by its inertia
+//                            ω_e² (M + A), > 5 % of m0 (the ω_e -> 0 regime of issue 16; the
+//                            boat's alongside lines are the modelled physics of lying alongside
+//                            and do not count);
 //   gap_resonance            more than kGapDominance (50 %) of m0 at frequencies where the
 //                            pair's gap surface amplitude exceeds kGapAmplification = 2 per unit
 //                            wave: the largest a fully reflecting wall gives (standing wave);
@@ -63,8 +67,11 @@ struct MotionFlag {
     static constexpr std::uint8_t Extrapolated = 1;             ///< ω_e above the grid
     static constexpr std::uint8_t BelowGrid = 2;                ///< 0 < |ω_e| < first ω
     static constexpr std::uint8_t WaveFrequencyDiffraction = 4; ///< no ω_e scattering
-    static constexpr std::uint8_t RestraintGoverned = 8;        ///< sway/yaw held by restraints
+    /// The ship's (body 0) sway or yaw held by its external restraints more than by inertia.
+    static constexpr std::uint8_t RestraintGoverned = 8;
     static constexpr std::uint8_t GapResonant = 16; ///< pair's gap surface > kGapAmplification
+    /// The same for the boat (body 1).
+    static constexpr std::uint8_t RestraintGovernedBoat = 32;
 };
 
 enum class CellFlag : std::uint16_t {

@@ -11,8 +11,9 @@
 // new statistic costs milliseconds (bench_ops).
 //
 // PolarGrid output (ops/polar_grid.h) is in the edge units of lar_parameters.h (roll in deg),
-// statistic "RMS" or "significant" (= 2 RMS), configuration "alone", "interaction" or
-// "difference" (interaction − alone, same statistic and unit).
+// statistic "RMS" or "significant" (= 2 RMS), configuration "alone", "interaction",
+// "free_floating" or "difference" (interaction − alone, same statistic and unit), with the
+// cell flags of LarStatistics::doubts (ops/cell_flags.h) when they were computed.
 
 #include "ops/cell_flags.h"
 #include "ops/lar_parameters.h"

@@ -17,7 +17,7 @@ struct PolarGrid {
     std::string label;            ///< human text, e.g. "Crane tip vertical acceleration"
     std::string unit;             ///< e.g. "m/s²"
     std::string statistic;        ///< "RMS" or "significant"
-    std::string configuration;    ///< "alone" or "interaction" (or "difference")
+    std::string configuration;    ///< "alone", "interaction", "free_floating" or "difference"
     std::string seaState;         ///< e.g. "upper SS3, Hs 1.25 m, Tp 7.5 s, JONSWAP γ 3.3"
     std::vector<double> speeds;   ///< m/s, ascending
     std::vector<double> headings; ///< rad, ascending in [0, 2π)

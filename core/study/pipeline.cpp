@@ -175,12 +175,14 @@ Vector6cd block(const Eigen::VectorXcd& xi, int body)
 /// Version of the recipes below and of the code behind motions, statistics and grids: bump it
 /// when solveCells / the motion model / the statistics compute differently for the same inputs
 /// (a cached result of the old code would otherwise be reused).
-constexpr int kResultRecipeVersion = 5; // 2: roll damping per frequency; alone = lines kept;
+constexpr int kResultRecipeVersion = 6; // 2: roll damping per frequency; alone = lines kept;
                                         // 3: encounter-frequency scattering (issue 16);
                                         // 4: appendage lift stiffness (issue 16);
                                         // 5: η(P) of the ship alone in every configuration, the
                                         // crane tip over the boat, free-floating configuration,
-                                        // motion flags and cell flags (issue 17)
+                                        // motion flags and cell flags (issue 17);
+                                        // 6: restraint flags per body, external restraints
+                                        // only (issue 17)
 
 /// Key of the motions of one configuration: its panel solution, what the equations of motion
 /// are made of (mass, restoring, external and coupling matrices; the vessel definitions for

@@ -59,6 +59,10 @@ ConfigurationSystems makeConfigurationSystems(const StudySetup& s, const HydroDa
 std::uint8_t motionFlags(const MotionSolution& m, double speed)
 {
     std::uint8_t f = 0;
+    if (m.restraintGoverned & 1u)
+        f |= MotionFlag::RestraintGoverned;
+    if (m.restraintGoverned & 2u)
+        f |= MotionFlag::RestraintGovernedBoat;
     if (m.extrapolated)
         f |= MotionFlag::Extrapolated;
     if (m.belowGrid)
@@ -66,8 +70,6 @@ std::uint8_t motionFlags(const MotionSolution& m, double speed)
     // At zero speed the diffraction at ω is exact (ω_e = ω); at speed it is an approximation.
     if (speed > 0.0 && !m.encounterScattering)
         f |= MotionFlag::WaveFrequencyDiffraction;
-    if (m.restraintGoverned)
-        f |= MotionFlag::RestraintGoverned;
     return f;
 }
 

@@ -49,7 +49,7 @@ struct CellMotions {
     std::vector<Eigen::VectorXcd> xi;            ///< per cell (is·nh + ih)·nw + iw
     std::vector<std::complex<double>> elevation; ///< η at field point 0 (0 without one)
     /// MotionFlag bits per cell: Extrapolated, BelowGrid, WaveFrequencyDiffraction (at speed,
-    /// without the encounter-frequency scattering), RestraintGoverned.
+    /// without the encounter-frequency scattering), RestraintGoverned(Boat) (motionFlags).
     std::vector<std::uint8_t> flags;
     /// The same system at the tail probe frequencies above the grid (ops/cell_flags.h
     /// tailProbeFrequencies, with the roll damping linearised on the grid), per
@@ -67,7 +67,9 @@ CellMotions solveCells(const MotionSystem& system, const Study& study, const Sea
                        Feedback& feedback, double progressFrom, double progressTo,
                        bool singularIsNaN = false);
 
-/// The MotionFlag bits of one solution at speed U (m/s).
+/// The MotionFlag bits of one solution at speed U (m/s): Extrapolated, BelowGrid,
+/// WaveFrequencyDiffraction, and RestraintGoverned / RestraintGovernedBoat from the solution's
+/// per-body restraintGoverned bits (ship = body 0, boat = body 1; motion_system.h).
 std::uint8_t motionFlags(const MotionSolution& solution, double speed);
 
 } // namespace davit

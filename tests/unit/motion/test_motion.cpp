@@ -807,6 +807,37 @@ private slots:
         other.headings.push_back(1.0);
         QVERIFY_THROWS_EXCEPTION(InputError, combineWithoutInteraction(one, other));
     }
+    void restraintGovernedPerBodyExternalOnly()
+    {
+        // Issue 17: bit b of restraintGoverned is set where body b's own external stiffness in
+        // sway (or yaw) exceeds its inertia ω_e² |M + A| (motion_system.h); the coupling (the
+        // boat's lines) does not count. Body 1 gets a sway spring of 2 × its inertia at
+        // 0.4 rad/s: set there, clear at 1.2 rad/s where the inertia has grown about ninefold
+        // (ω² × (M + A), A of the WAMIT hemisphere); body 0 is held only by a stiff line to
+        // body 1 (1e9 N/m, far above any inertia here) and is never flagged.
+        const HydroDatabase one = wamitHemisphere();
+        const HydroDatabase two = combineWithoutInteraction(one, one);
+        MotionSystem sys;
+        sys.hydro = &two;
+        sys.bodies = {hemisphereBody(), hemisphereBody()};
+        const auto inertia = [&](double w) {
+            const MotionEquations eq = assembleMotions(sys, 0.0, 0, w);
+            return w * w * std::abs(eq.mass(7, 7) + eq.addedMass(7, 7));
+        };
+        const double k = 2.0 * inertia(0.4);
+        QVERIFY(inertia(1.2) > 2.0 * k); // the premise of the clear case
+        sys.bodies[1].externalStiffness(1, 1) = k;
+        sys.couplingStiffness = Eigen::MatrixXd::Zero(12, 12);
+        const double line = 1e9;
+        sys.couplingStiffness(1, 1) = sys.couplingStiffness(7, 7) = line;
+        sys.couplingStiffness(1, 7) = sys.couplingStiffness(7, 1) = -line;
+        QCOMPARE(solveMotions(sys, 0.0, 0, 0.4).restraintGoverned, std::uint32_t{2});
+        QCOMPARE(solveMotions(sys, 0.0, 0, 1.2).restraintGoverned, std::uint32_t{0});
+        // Yaw counts the same way, for the body that carries the spring.
+        sys.bodies[1].externalStiffness(1, 1) = 0.0;
+        sys.bodies[0].externalStiffness(5, 5) = 1e12;
+        QCOMPARE(solveMotions(sys, 0.0, 0, 1.2).restraintGoverned, std::uint32_t{1});
+    }
     void farApartPairOfUncoupledBodiesEqualsSingle()
     {
         // A two-body database whose cross-body blocks are zero (bodies infinitely far apart)

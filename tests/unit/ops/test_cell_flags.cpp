@@ -154,8 +154,8 @@ private slots:
         for (int i = 0; i < in.nOmegas(); ++i) {
             if (w[static_cast<std::size_t>(i)] > 1.0 + 1e-9)
                 inter.flags[in.cell(0, 0, i)] = MotionFlag::Extrapolated | MotionFlag::GapResonant;
-            if (w[static_cast<std::size_t>(i)] >= 2.9)
-                inter.flags[in.cell(0, 0, i)] |= MotionFlag::RestraintGoverned;
+            if (w[static_cast<std::size_t>(i)] >= 2.9) // the boat's restraints only
+                inter.flags[in.cell(0, 0, i)] |= MotionFlag::RestraintGovernedBoat;
         }
         const LarTransferFunctions tf = computeLarTransferFunctions(in);
         const LarStatistics st = computeLarStatistics(tf, kSea);
@@ -175,6 +175,16 @@ private slots:
         QVERIFY(c.has(CellFlag::OmegaEAboveGrid)); // about a third of m0
         QCOMPARE(c.has(CellFlag::GapResonance), above / all > kGapDominance);
         QVERIFY(!c.has(CellFlag::RestraintGoverned)); // about 0.1 % of m0, below 5 %
+        // The boat's restraint bit counts for the boat's parameters only, not the ship's.
+        QCOMPARE(d[index(Configuration::Interaction)][index(LarParameter::ShipRoll)]
+                     .at(0, 0)
+                     .shareRestraint,
+                 0.0);
+        QVERIFY(std::abs(d[index(Configuration::Interaction)]
+                          [index(LarParameter::RelativeLateralDisplacement)]
+                              .at(0, 0)
+                              .shareRestraint -
+                         top / all) < 1e-12);
         // The other configurations carry no motion flags.
         QCOMPARE(d[index(Configuration::Alone)][index(LarParameter::BoatRoll)].at(0, 0).flags,
                  std::uint16_t(0));
