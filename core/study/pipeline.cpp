@@ -5,6 +5,7 @@
 #include "base/units.h"
 #include "base/version.h"
 #include "hydro/bem/placement.h"
+#include "motion/coefficients.h"
 #include "ops/cell_flags.h"
 #include "ops/limits.h"
 #include "store/cache.h"
@@ -39,8 +40,10 @@ double secondsSince(Clock::time_point t0)
 /// Revision of the panel method's numerics within a release: bump it whenever a change moves
 /// any computed coefficient (quadrature rules, tolerances, formulation), so that caches
 /// written by the earlier code are not reused. 2: 2 × 2 Gauss points for far panels with
-/// 0.25 < K·radius <= 1 (were 3 × 3). 3: rows hold the encounter-frequency scattering sets.
-constexpr int kPanelMethodRevision = 3;
+/// 0.25 < K·radius <= 1 (were 3 × 3). 3: rows hold the encounter-frequency scattering sets. 4:
+/// Haskind/energy identity and thin-part warnings stored with the rows (finite depth in the solver;
+/// deep-water arithmetic unchanged).
+constexpr int kPanelMethodRevision = 4;
 
 /// Solver identity for cache keys: a change of the panel method must change this string.
 std::string solverVersion()
@@ -78,8 +81,7 @@ HydroDatabase solveConfiguration(const std::string& label, const std::vector<Hyd
     std::vector<HydroFrequencyResult> have;
     std::optional<HydroDatabase> stored;
     // The key also names the motions derived from this solution (with or without a cache).
-    prov.key = store::panelSolutionKey(bodies, options, std::numeric_limits<double>::infinity(),
-                                       solverVersion());
+    prov.key = store::panelSolutionKey(bodies, options, options.depth, solverVersion());
     if (cache) {
         cache->beginHydroRun(prov.key, label);
         stored = cache->loadHydroDatabase(prov.key);
@@ -370,6 +372,9 @@ LarInput larInput(const StudySetup& setup, const CellMotions& pair, const CellMo
     in.headings = st.headings;
     in.omegas = probes ? pair.probeOmegas : st.omegas;
     in.g = st.g;
+    if (std::isfinite(st.depth))
+        for (double w : in.omegas)
+            in.wavenumbers.push_back(waveNumber(w, st.g, st.depth));
     in.geometry.shipReference = Eigen::Vector3d::Zero();
     in.geometry.boatReference = setup.boatPosition;
     in.geometry.boatYaw = setup.boatYaw;
@@ -507,6 +512,31 @@ const PolarGrid& StudyResults::grid(const std::string& parameter,
                      "or difference");
 }
 
+namespace {
+
+/// The cache of a run (none without a path). A read-only cache or a damaged file set aside
+/// goes into the run's warnings (summary.json, the GUI's messages), not only the log.
+std::optional<store::Cache> openCache(StudyResults& r)
+{
+    if (r.cachePath.empty())
+        return std::nullopt;
+    store::CacheOptions o;
+    o.readOnly = r.cacheReadOnly;
+    std::optional<store::Cache> cache(store::Cache::open(r.cachePath, o));
+    if (cache->setAsidePath())
+        r.warnings.push_back("the cache " + r.cachePath.string() + " was damaged (" +
+                             cache->setAsideReason() + "): moved it to " +
+                             cache->setAsidePath()->string() + " and started a new one");
+    if (cache->isReadOnly())
+        r.warnings.push_back("the cache " + r.cachePath.string() + " is read-only (" +
+                             cache->readOnlyReason() +
+                             "): results found in it are used, results computed now are not "
+                             "stored");
+    return cache;
+}
+
+} // namespace
+
 StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback)
 {
     StudyResults r;
@@ -514,9 +544,8 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
     r.setup = prepareStudy(study);
     r.warnings = r.setup.warnings;
     r.cachePath = options.cachePath;
-    std::optional<store::Cache> cache;
-    if (!options.cachePath.empty())
-        cache.emplace(store::Cache::open(options.cachePath));
+    r.cacheReadOnly = options.cacheReadOnly;
+    std::optional<store::Cache> cache = openCache(r);
     store::Cache* c = cache ? &*cache : nullptr;
 
     const auto t0 = Clock::now();
@@ -546,9 +575,7 @@ void recomputeStatistics(StudyResults& r, const Study& study, Feedback& feedback
                          {}, {}, "run the whole study (runStudy)");
     r.setup.study = study;
     r.warnings = r.setup.warnings;
-    std::optional<store::Cache> cache;
-    if (!r.cachePath.empty())
-        cache.emplace(store::Cache::open(r.cachePath));
+    std::optional<store::Cache> cache = openCache(r);
     motionsAndStatistics(r, cache ? &*cache : nullptr, feedback);
 }
 
@@ -570,7 +597,7 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     s.headings.clear();
     for (double h = 0; h < 360.0 - 1e-9; h += ranges.headingStepDeg)
         s.headings.push_back(degToRad(h));
-    StudySetup setup = prepareStudy(s);
+    StudySetup setup = prepareStudy(s, StabilityRule::Report); // panel method only
     setup.hydroOmegas.clear();
     const int n = static_cast<int>(std::floor(
                       (ranges.omegaEMax - ranges.omegaEMin) / ranges.omegaEStep + 1e-9)) +
@@ -595,7 +622,7 @@ DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,
     // with steps up to 0.1 rad/s (the default) finds every wave it needs in the stored rows.
     setup.scattering = std::make_shared<const ScatteringPlan>(
         planScattering(setup.hydroOmegas, s.headings, waveOmegas, knotsToMs(ranges.speedMaxKn), s.g,
-                       std::max(0.1, ranges.omegaEStep)));
+                       std::max(0.1, ranges.omegaEStep), s.depth));
     store::Cache cache = store::Cache::open(options.cachePath);
     DatabaseReport rep;
     rep.omegas = setup.hydroOmegas;

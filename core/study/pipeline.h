@@ -59,7 +59,11 @@ namespace davit {
 
 struct PipelineOptions {
     std::filesystem::path cachePath; ///< empty: no cache
-    int solverThreads = 0;           ///< 0: all cores
+    /// Use the cache read-only (store::CacheOptions::readOnly): hits are served, nothing is
+    /// stored. A cache that cannot be written is used read-only anyway; either way the run's
+    /// warnings say so.
+    bool cacheReadOnly = false;
+    int solverThreads = 0; ///< 0: all cores
 };
 
 struct HydroProvenance {
@@ -100,12 +104,15 @@ struct StudyResults {
     std::vector<ResultProvenance> resultProvenance;
     int motionSolves = 0;            ///< configurations whose motions were solved now (0..3)
     std::filesystem::path cachePath; ///< cache used by runStudy (recomputeStatistics too)
+    bool cacheReadOnly = false;      ///< PipelineOptions::cacheReadOnly of that run
 
     /// The grid of a parameter and configuration; throws InputError when absent.
     const PolarGrid& grid(const std::string& parameter, const std::string& configuration) const;
 };
 
-/// Runs the whole pipeline.
+/// Runs the whole pipeline. Refuses a statically unstable vessel (prepareStudy with
+/// StabilityRule::Require) before any work. The warnings say when the cache is used read-only
+/// (results computed but not stored) or a damaged cache file was set aside.
 StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback);
 
 /// The study's sea (spectrum, Hs, Tp, γ and cos^{2s} spreading on its heading grid), statistic

@@ -55,6 +55,30 @@ Eigen::Vector3d gapPoint(const bem::WaterlinePlan& ship, const bem::WaterlinePla
                      "reduce placement.longitudinal_offset_m");
 }
 
+/// The vessel of the study's `key` ("ship" or "boat"): the override when given, else its file,
+/// prepared, and under StabilityRule::Require checked for static stability (docs/cli.md). Errors
+/// name the study file and the key before the vessel's own message (FileError stays a
+/// FileError). Its warnings are not logged here (prepareStudy logs all of them once).
+StudyVessel studyVessel(const Study& study, const char* key, const std::optional<Vessel>& given,
+                        StabilityRule stability)
+{
+    const std::string file = study.file.empty() ? "the study" : study.file.string();
+    const std::string where = std::string("key '") + key + "': ";
+    try {
+        StudyVessel v;
+        v.vessel =
+            given ? *given : readVessel(key == std::string("ship") ? study.ship : study.boat);
+        v.prepared = prepareVessel(v.vessel, study.rho, study.g);
+        if (stability == StabilityRule::Require)
+            checkStaticStability(v.vessel, v.prepared);
+        return v;
+    } catch (const FileError& e) {
+        throw FileError(file, 0, where + e.what());
+    } catch (const InputError& e) {
+        throw InputError(file + ": " + where + e.what());
+    }
+}
+
 } // namespace
 
 PanelMesh StudyVessel::display() const
@@ -70,8 +94,8 @@ StudyVessel prepareStudyVessel(Vessel vessel, double rho, double g)
     StudyVessel v;
     v.vessel = std::move(vessel);
     v.prepared = prepareVessel(v.vessel, rho, g);
-    for (const auto& w : v.prepared.warnings)
-        logWarning(v.vessel.name + ": " + w);
+    for (const auto& w : v.prepared.warnings) // each names its vessel
+        logWarning(w);
     return v;
 }
 
@@ -235,6 +259,7 @@ HydroOptions StudySetup::hydroOptions(HydroProblem problem) const
     o.headings = study.headings;
     o.rho = study.rho;
     o.g = study.g;
+    o.depth = study.depth;
     o.useLids = study.hydro.lids;
     o.useSymmetry = true;
     o.computeLimits = true;
@@ -248,15 +273,16 @@ HydroOptions StudySetup::hydroOptions(HydroProblem problem) const
     return o;
 }
 
-StudySetup prepareStudy(const Study& study, const VesselOverrides& vessels)
+StudySetup prepareStudy(const Study& study, StabilityRule stability, const VesselOverrides& vessels)
 {
     study.validate();
     StudySetup s;
     s.study = study;
-    s.ship = vessels.ship ? prepareStudyVessel(*vessels.ship, study.rho, study.g)
-                          : loadStudyVessel(study.ship, study.rho, study.g);
-    s.boat = vessels.boat ? prepareStudyVessel(*vessels.boat, study.rho, study.g)
-                          : loadStudyVessel(study.boat, study.rho, study.g);
+    s.ship = studyVessel(study, "ship", vessels.ship, stability);
+    s.boat = studyVessel(study, "boat", vessels.boat, stability);
+    for (const StudyVessel* v : {&s.ship, &s.boat}) // each names its vessel
+        s.warnings.insert(s.warnings.end(), v->prepared.warnings.begin(),
+                          v->prepared.warnings.end());
     s.liftingPoint = s.boat.vessel.point("lifting_point");
 
     const bool starboard = study.placement.side == BoatSide::Starboard;
@@ -282,9 +308,9 @@ StudySetup prepareStudy(const Study& study, const VesselOverrides& vessels)
     s.gapSurfacePoint = gapPoint(shipWl, boatWl, q.x(), s.boatPosition.x(), starboard);
 
     s.hydroOmegas = hydroFrequencyGrid(study);
-    s.scattering = std::make_shared<const ScatteringPlan>(
-        planScattering(s.hydroOmegas, study.headings, study.omegas,
-                       *std::max_element(study.speeds.begin(), study.speeds.end()), study.g));
+    s.scattering = std::make_shared<const ScatteringPlan>(planScattering(
+        s.hydroOmegas, study.headings, study.omegas,
+        *std::max_element(study.speeds.begin(), study.speeds.end()), study.g, 0.0, study.depth));
     // Overlap and gap checks of the solver (names both bodies on overlap).
     std::vector<bem::PlacedHull> placed;
     for (const HydroBody& b : s.bodies(HydroProblem::Pair)) {

@@ -122,9 +122,19 @@ struct VesselOverrides {
     std::optional<Vessel> ship, boat;
 };
 
+/// What prepareStudy does with a statically unstable vessel (docs/cli.md, "Static stability").
+enum class StabilityRule {
+    Require, ///< refuse it (InputError naming the study file, the key and GM, KG, KM): a run
+    Report,  ///< keep it with its warning: showing the scene, a panel-method-only database
+};
+
 /// Loads (or takes) the vessels and hulls, clips and lids them, places the boat and the crane.
-/// Throws InputError / FileError naming the problem (missing file, overlap, impossible gap).
-StudySetup prepareStudy(const Study& study, const VesselOverrides& vessels = {});
+/// The vessels' warnings (equilibrium, stability, mesh), the crane's and the placement's are in
+/// StudySetup::warnings, each logged once. Throws InputError / FileError naming the problem
+/// (missing file, overlap, impossible gap; an unstable vessel under StabilityRule::Require);
+/// a vessel's own error is prefixed with the study file and its key ("ship" or "boat").
+StudySetup prepareStudy(const Study& study, StabilityRule stability = StabilityRule::Require,
+                        const VesselOverrides& vessels = {});
 
 /// The roll amplitude (rad) up to which linear roll theory is trusted for a vessel: the smallest
 /// heel |φ| (1° steps to 40°, both sides) at which its GZ curve (mesh/stability.h, the closed

@@ -8,3 +8,6 @@ davit_add_test(NAME test_demo_vessels SOURCES test_demo_vessels.cpp
 # Forward speed with encounter-frequency scattering (issue 16), panel method on small hulls.
 davit_add_test(NAME test_forward_speed SOURCES test_forward_speed.cpp
                LIBS davit_motion davit_hydro davit_mesh davit_store LABELS unit TIMEOUT 300)
+# Stability, the vessel lid key, lids from the input against Davit's lid (issue 15).
+davit_add_test(NAME test_vessel_inputs SOURCES test_vessel_inputs.cpp
+               LIBS davit_motion davit_hydro davit_mesh LABELS unit TIMEOUT 300)

@@ -15,6 +15,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -177,6 +178,64 @@ private slots:
         QVERIFY(c.check().ok());
     }
 
+    void depthChangeRecomputesAndStaysApart()
+    {
+        // environment.depth_m = 6 m (4 ship drafts): every panel solution, motion, statistic and
+        // grid gets a new key and is computed (nothing of the deep-water run is reused); the
+        // launch-and-recovery encounter frequencies use the finite-depth k (ω_e = ω + kU in
+        // head seas, k tanh 6k = ω²/g); a second run at that depth takes everything from the
+        // cache, and the deep-water keys stay where they were.
+        const fs::path cache = cacheCopy("depth");
+        Study s = m_study;
+        s.depth = 6.0;
+        const StudyResults shallow = run(s, cache);
+        QVERIFY(shallow.solverCalls > 0);
+        QCOMPARE(shallow.motionSolves, m_first.motionSolves); // the alone motions share a key
+        QCOMPARE(shallow.pair.depth, 6.0);
+        for (const auto& p : shallow.provenance)
+            QCOMPARE(p.fromCache, 0);
+        for (std::size_t k = 0; k < shallow.provenance.size(); ++k)
+            QVERIFY(shallow.provenance[k].key != m_first.provenance[k].key);
+        const std::set<std::string> deepKeys = keysOf(m_first);
+        for (const auto& key : keysOf(shallow))
+            QVERIFY(deepKeys.count(key) == 0);
+        const LarTransferFunctions& t = shallow.transfer;
+        int head = -1, fiveKn = -1;
+        for (int h = 0; h < t.nHeadings(); ++h)
+            if (std::abs(t.headings[static_cast<std::size_t>(h)] - std::acos(-1.0)) < 1e-9)
+                head = h;
+        for (int u = 0; u < t.nSpeeds(); ++u)
+            if (t.speeds[static_cast<std::size_t>(u)] > 0.0)
+                fiveKn = u;
+        QVERIFY(head >= 0 && fiveKn >= 0);
+        for (int w = 0; w < t.nOmegas(); ++w) {
+            const double om = t.omegas[static_cast<std::size_t>(w)];
+            double k = om * om / s.g; // Newton on k tanh 6k = ω²/g
+            for (int i = 0; i < 60; ++i)
+                k -= (k * std::tanh(6 * k) - om * om / s.g) /
+                     (std::tanh(6 * k) + 6 * k / std::pow(std::cosh(6 * k), 2));
+            const double expected = om + k * t.speeds[static_cast<std::size_t>(fiveKn)];
+            QVERIFY(std::abs(t.omegaE[t.cell(fiveKn, head, w)] - expected) < 1e-9);
+        }
+        // Something at 6 m differs from deep water (the lowest ω has kh = 0.33 there).
+        double largestChange = 0.0;
+        for (std::size_t k = 0; k < shallow.grids.size(); ++k) {
+            const auto a = flat(shallow.grids[k]), b = flat(m_first.grids[k]);
+            for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+                if (std::isfinite(a[i]) && std::isfinite(b[i]) && b[i] != 0.0)
+                    largestChange = std::max(largestChange, std::abs(a[i] / b[i] - 1.0));
+        }
+        qInfo("largest change of a grid value between deep water and 6 m: %.1f %%",
+              100 * largestChange);
+        QVERIFY(largestChange > 0.01);
+
+        const StudyResults again = run(s, cache);
+        QCOMPARE(again.solverCalls, 0);
+        QCOMPARE(again.motionSolves, 0);
+        QCOMPARE(keysOf(again), keysOf(shallow));
+        compareGrids(shallow, again);
+    }
+
     void limitsOnlyReusesMotionsAndStatistics()
     {
         const fs::path cache = cacheCopy("limits");
@@ -276,6 +335,71 @@ private slots:
         QCOMPARE(stage(second, "motions pair").source, std::string("computed"));
         QCOMPARE(stage(second, "statistics").source, std::string("from cache"));
         compareGrids(first, second);
+    }
+
+    /// A cache used read-only (issue 15, item 9) is named in the run's warnings, which go to
+    /// summary.json and the GUI's messages: its hits are served, what the run computes (the
+    /// pair's motions, damaged here) is not stored, and the file is left as it was.
+    void readOnlyCacheIsInTheRunsWarnings()
+    {
+        const fs::path cache = cacheCopy("readonly");
+        const StudyResults& first = m_first;
+        const store::Bytes damaged(7, 0xab);
+        {
+            store::Cache c = store::Cache::open(cache);
+            c.storeBlob(store::kBlobMotion, first.resultProvenance[0].key, damaged);
+        }
+        PipelineOptions o;
+        o.cachePath = cache;
+        o.cacheReadOnly = true;
+        Feedback fb;
+        const StudyResults r = runStudy(m_study, o, fb);
+        QCOMPARE(r.solverCalls, 0);
+        QCOMPARE(r.motionSolves, 1);
+        QCOMPARE(stage(r, "motions pair").source, std::string("computed"));
+        compareGrids(first, r);
+        const std::string said = "the cache " + cache.string() +
+                                 " is read-only (it was opened read-only): results found in it "
+                                 "are used, results computed now are not stored";
+        QCOMPARE(std::count(r.warnings.begin(), r.warnings.end(), said), std::ptrdiff_t(1));
+        for (const std::string& w : first.warnings) // a writable cache is not mentioned
+            QVERIFY2(w.find("read-only") == std::string::npos, w.c_str());
+        store::Cache c = store::Cache::open(cache);
+        const auto kept = c.loadBlob(store::kBlobMotion, first.resultProvenance[0].key);
+        QVERIFY(kept && kept->data == damaged); // not replaced by the read-only run
+    }
+
+    /// Static stability (docs/cli.md, "Static stability"; issue 15, item 8): a run on a
+    /// statically unstable vessel is refused before any work (not even the cache file is
+    /// made), naming the study file, the key, the vessel and its GM; the scene
+    /// (StabilityRule::Report) keeps the vessel with the same text as a warning. The ship with G
+    /// 10 m above the waterline: KB = T/2 = 0.75 m, BM_T = B²/(12T) = 16/18 m, KG = 11.5 m, so
+    /// GM_T = 0.75 + 0.889 - 11.5 = -9.861 m (the box's hydrostatics are exact to rounding).
+    void unstableVesselIsRefusedBeforeAnyWork()
+    {
+        writeText(m_dir / "ship_high.json",
+                  boxVessel("ship_high", "ship.gdf", 1025.0 * 20 * 4 * 1.5, 1.5, 10.0, 1.6, 5.0,
+                            20.0, 4.0, R"("crane_tip": [0, -2.5, 6])"));
+        Study s = m_study;
+        s.ship = m_dir / "ship_high.json";
+        const fs::path cache = m_dir / "unstable.sqlite";
+        try {
+            run(s, cache);
+            QFAIL("a statically unstable ship was run");
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            const std::string head = (m_dir / "study.davit").string() +
+                                     ": key 'ship': vessel 'ship_high' is statically unstable "
+                                     "in roll (KG = 11.500 m";
+            QVERIFY2(what.rfind(head, 0) == 0, what.c_str());
+            QVERIFY2(what.find("GM_T = -9.861 m") != std::string::npos, what.c_str());
+        }
+        QVERIFY(!fs::exists(cache));
+        const StudySetup setup = prepareStudy(s, StabilityRule::Report);
+        int said = 0;
+        for (const std::string& w : setup.warnings)
+            said += w.find("vessel 'ship_high' is statically unstable in roll") == 0;
+        QCOMPARE(said, 1);
     }
 };
 
