@@ -14,6 +14,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -378,15 +379,25 @@ private slots:
             QVERIFY2(what.find("at least 1") != std::string::npos, what.c_str());
         }
         // The same layout with one mode (nModes, u32 at offset 30) and a 1 x 0 motion matrix
-        // (its row count, u32 at offset 34) is a valid empty result and encodes back to the
-        // very same bytes.
+        // (its row count, u32 at offset 34) is a valid empty result. The file is blob format 1
+        // (version u16 at offset 4); the encoder writes format 2 (issue 17): the very same bytes
+        // after the header, then the motion flags and the tail probes (empty here). What it
+        // writes decodes to what encodes back to the very same bytes.
         Bytes one = blob;
         one[30] = 1;
         one[34] = 1;
         const MotionCells m = decodeMotionCells(one, "one mode");
         QCOMPARE(m.nModes, 1);
         QCOMPARE(m.nCells(), std::size_t(0));
-        QVERIFY(encodeMotionCells(m) == one);
+        const Bytes two = encodeMotionCells(m);
+        QCOMPARE(int(one[4]), 1);
+        QCOMPARE(int(two[4]), 2);
+        QVERIFY(two.size() > one.size());
+        QVERIFY(std::equal(one.begin() + 6, one.end(), two.begin() + 6));
+        const MotionCells back = decodeMotionCells(two, "format 2");
+        QCOMPARE(back.nModes, 1);
+        QVERIFY(back.flags.empty() && back.probeOmegas.empty());
+        QVERIFY(encodeMotionCells(back) == two);
     }
 
     // ---- the issue's damaged files (tests/data/cache) ----
