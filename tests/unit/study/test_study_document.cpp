@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 using namespace davit;
 namespace fs = std::filesystem;
@@ -204,6 +205,38 @@ private slots:
             const std::string what = e.what();
             QVERIFY2(what.find(expected.toStdString()) != std::string::npos, what.c_str());
             QVERIFY2(what.find("bad.davit") != std::string::npos, what.c_str());
+        }
+    }
+    void craneKeysRoundTripStrictly()
+    {
+        // The crane keys written by writeStudy read back exactly under the strict reader
+        // (issue 15 + 17), the open outreach [min, null] included; a typo is named.
+        Study s = readStudy(fs::path(DAVIT_RESOURCES) / "demo" / "demo.davit");
+        s.crane.starboard = false;
+        s.crane.pedestal = Eigen::Vector3d(1.0, 5.8, 6.0);
+        s.crane.outreachMin = 2.0;
+        s.crane.outreachMax = std::numeric_limits<double>::infinity();
+        s.crane.tipHeight = 8.5;
+        s.crane.pinnedTip = Eigen::Vector3d(0.5, 9.0, 8.5);
+        const fs::path out = tempDir() / "crane.davit";
+        writeStudy(s, out);
+        const Study t = readStudy(out);
+        QVERIFY(!t.crane.starboard && t.crane.port);
+        QVERIFY(t.crane.pedestal && *t.crane.pedestal == *s.crane.pedestal);
+        QCOMPARE(t.crane.outreachMin, 2.0);
+        QVERIFY(std::isinf(t.crane.outreachMax));
+        QVERIFY(t.crane.tipHeight && *t.crane.tipHeight == 8.5);
+        QVERIFY(t.crane.pinnedTip && *t.crane.pinnedTip == *s.crane.pinnedTip);
+        const fs::path typo = tempDir() / "crane_typo.davit";
+        writeText(typo, minimal(R"(,"crane":{"outreach":[2,6]})"));
+        try {
+            (void)readStudy(typo);
+            QFAIL("a typo in the crane keys was accepted");
+        } catch (const FileError& e) {
+            const std::string what = e.what();
+            QVERIFY2(what.find("crane.outreach") != std::string::npos &&
+                         what.find("outreach_m") != std::string::npos,
+                     what.c_str());
         }
     }
     void gapDampingReachesThePairOnly()
