@@ -11,9 +11,11 @@
 // new statistic costs milliseconds (bench_ops).
 //
 // PolarGrid output (ops/polar_grid.h) is in the edge units of lar_parameters.h (roll in deg),
-// statistic "RMS" or "significant" (= 2 RMS), configuration "alone", "interaction" or
-// "difference" (interaction − alone, same statistic and unit).
+// statistic "RMS" or "significant" (= 2 RMS), configuration "alone", "interaction",
+// "free_floating" or "difference" (interaction − alone, same statistic and unit), with the
+// cell flags of LarStatistics::doubts (ops/cell_flags.h) when they were computed.
 
+#include "ops/cell_flags.h"
 #include "ops/lar_parameters.h"
 #include "ops/lar_transfer.h"
 #include "ops/polar_grid.h"
@@ -61,6 +63,9 @@ struct LarStatistics {
     double waveEnergyCoverage = 0.0;
     std::array<std::array<Eigen::MatrixXd, kLarParameterCount>, kConfigurationCount> rms;
     std::array<std::array<Eigen::MatrixXd, kLarParameterCount>, kConfigurationCount> tz; ///< s
+    /// Flags with reasons per cell (ops/cell_flags.h computeCellDoubts); empty grids when not
+    /// computed.
+    std::array<std::array<CellDoubtGrid, kLarParameterCount>, kConfigurationCount> doubts;
 
     const Eigen::MatrixXd& rmsOf(Configuration c, LarParameter p) const
     {
@@ -76,10 +81,10 @@ LarStatistics computeLarStatistics(const LarTransferFunctions& tf, const SeaCond
 /// One polar grid (edge units, `statistic`); limit from `limits` when given (0 if disabled).
 PolarGrid larPolarGrid(const LarStatistics& stats, LarParameter p, Configuration c,
                        Statistic statistic, const OperatorLimits* limits = nullptr);
-/// interaction − alone; same parameter, unit, statistic, sea state and grid. Limit 0 (none).
-/// Throws InputError when the two grids do not match.
+/// interaction − alone; same parameter, unit, statistic, sea state and grid. Limit 0 (none);
+/// flags the union of both, notes of both. Throws InputError when the two grids do not match.
 PolarGrid differenceGrid(const PolarGrid& interaction, const PolarGrid& alone);
-/// All 9 parameters x (alone, interaction, difference), parameter-major.
+/// All 9 parameters x (alone, interaction, free, difference), parameter-major.
 std::vector<PolarGrid> allLarPolarGrids(const LarStatistics& stats, Statistic statistic,
                                         const OperatorLimits* limits = nullptr);
 
