@@ -9,7 +9,9 @@ add_test(NAME test_cli_omega_e_zero
                  -DDATA=${PROJECT_SOURCE_DIR}/tests/data/study/omega_e_zero
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/omega_e_zero_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/omega_e_zero_test.cmake)
-set_tests_properties(test_cli_omega_e_zero PROPERTIES LABELS unit TIMEOUT 300)
+math(EXPR _timeout "300 * ${DAVIT_TEST_TIMEOUT_FACTOR}")
+set_tests_properties(test_cli_omega_e_zero PROPERTIES LABELS unit TIMEOUT ${_timeout}
+                     ENVIRONMENT "${DAVIT_SANITIZER_ENV}")
 
 # Hostile input (issue 15): the cases of tests/data/inputs/cli_cases.txt and a few made here.
 davit_add_test(NAME test_cli_inputs SOURCES test_cli_inputs.cpp LIBS Qt6::Core LABELS unit
