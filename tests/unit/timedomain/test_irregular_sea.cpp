@@ -7,7 +7,11 @@
 //    spreading weights and directions;
 //  - realise() (blocked products, phasor recurrence) equals the direct sum elevation(t) to 1e-9
 //    of the RMS over 10 000 samples;
-//  - seriesStatistics on a sine: RMS a/√2, max a, exceedance and zero-crossing counts.
+//  - seriesStatistics on a sine: RMS a/√2, max a, exceedance and zero-crossing counts;
+//  - at finite depth (issue 23) every component's k solves k tanh kh = ω²/g (1e-12 relative;
+//    the dispersion relation itself, independent of the solver inside), its encounter frequency
+//    is ω − kU cos μ with that k, the elevation away from the origin carries the phase −k x cos μ
+//    (1e-12 of the amplitude sum), and a depth of 10 km gives the deep-water k = ω²/g (1e-12).
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>
 #include "base/units.h"
 #endif
@@ -123,6 +127,44 @@ private slots:
         QVERIFY(std::abs(st.maxAbs - 2.0) < 1e-6);
         QCOMPARE(st.exceedances, 20);
         QVERIFY(std::abs(st.zeroUpcrossingPeriod - 10.0) < 1e-9);
+    }
+
+    void finiteDepthDispersion()
+    {
+        const WaveSpectrum s = WaveSpectrum::jonswap(1.25, 7.5);
+        IrregularSeaOptions o;
+        o.speed = knotsToMs(10.0);
+        o.meanHeading = degToRad(150.0);
+        o.omegaMin = 0.2;
+        o.omegaMax = 2.0;
+        o.nFrequencies = 40;
+        o.depth = 20.0;
+        const IrregularSea sea(s, o);
+        double amplitudes = 0.0;
+        for (const WaveComponent& c : sea.components()) {
+            const double k0 = c.omega * c.omega / o.g;
+            QVERIFY2(std::abs(c.wavenumber * std::tanh(c.wavenumber * o.depth) / k0 - 1) < 1e-12,
+                     qPrintable(QString("ω %1: k %2").arg(c.omega).arg(c.wavenumber)));
+            QVERIFY(c.wavenumber > k0); // shallower water, shorter waves
+            QVERIFY(std::abs(c.omegaE - (c.omega - c.wavenumber * o.speed * std::cos(c.heading))) <
+                    1e-12 * c.omega);
+            amplitudes += c.amplitude;
+        }
+        // The elevation at x = 37 m, y = −11 m: Σ a cos(ω_e t − k (x cos μ + y sin μ) + ε).
+        const double x = 37.0, y = -11.0, t = 123.4;
+        double direct = 0.0;
+        for (const WaveComponent& c : sea.components())
+            direct += c.amplitude *
+                      std::cos(c.omegaE * t -
+                               c.wavenumber * (x * std::cos(c.heading) + y * std::sin(c.heading)) +
+                               c.phase);
+        QVERIFY2(std::abs(sea.elevation(t, x, y) - direct) < 1e-12 * amplitudes,
+                 qPrintable(QString("%1 vs %2").arg(sea.elevation(t, x, y)).arg(direct)));
+        // Deep limit: kh = 0.004 * 1e4 = 40 at the lowest frequency, tanh = 1 - 2e-35.
+        o.depth = 1e4;
+        const IrregularSea deep(s, o);
+        for (const WaveComponent& c : deep.components())
+            QVERIFY(std::abs(c.wavenumber / (c.omega * c.omega / o.g) - 1) < 1e-12);
     }
 
     void badInput()
