@@ -366,9 +366,8 @@ int runHydro(cli::Args& args)
     options.computeLimits = !args.flag("--no-limits");
     options.rho = args.number("--rho", cli::kRhoRange).value_or(kRhoDefault);
     options.g = args.number("--g", cli::kGravityRange).value_or(kGravityDefault);
-    const cli::Range depthRange{0.0, 1e4, "m",
-                                "give the water depth in metres, or leave --depth out for deep water",
-                                true};
+    const cli::Range depthRange{
+        0.0, 1e4, "m", "give the water depth in metres, or leave --depth out for deep water", true};
     const cli::Range gapDampingRange{0.0, 1.0, "",
                                      "give a small value such as 0.05, or 0 for no damping lid"};
     if (const auto h = args.number("--depth", depthRange))
