@@ -46,37 +46,43 @@ Poly2 resample(const Poly2& p, int n)
     return out;
 }
 
+namespace {
+
+/// `total` segments shared among `pieces` in proportion to their lengths, at least one each
+/// (one each when all lengths are 0); the largest share gives or takes the rounding rest.
+std::vector<int> lengthShares(const std::vector<Poly2>& pieces, int total)
+{
+    double L = 0;
+    for (const auto& p : pieces)
+        L += polyLength(p);
+    std::vector<int> counts(pieces.size(), 1);
+    for (std::size_t k = 0; k < pieces.size() && L > 0; ++k)
+        counts[k] = std::max(1, static_cast<int>(std::lround(total * polyLength(pieces[k]) / L)));
+    int used = std::accumulate(counts.begin(), counts.end(), 0);
+    while (used != total && !counts.empty()) {
+        auto it = std::max_element(counts.begin(), counts.end());
+        if (used > total) {
+            if (*it <= 1)
+                break;
+            --*it;
+            --used;
+        } else {
+            ++*it;
+            ++used;
+        }
+    }
+    return counts;
+}
+
+} // namespace
+
 Poly2 resamplePieces(const std::vector<Poly2>& pieces, std::vector<int> counts, int total,
                      std::vector<int>* usedCounts)
 {
     if (pieces.empty())
         return {};
-    if (counts.size() != pieces.size()) {
-        // Allocate in proportion to length, at least one segment each.
-        double L = 0;
-        for (const auto& p : pieces)
-            L += polyLength(p);
-        counts.assign(pieces.size(), 1);
-        int used = static_cast<int>(pieces.size());
-        for (std::size_t k = 0; k < pieces.size() && L > 0; ++k) {
-            const int c =
-                std::max(1, static_cast<int>(std::lround(total * polyLength(pieces[k]) / L)));
-            counts[k] = c;
-        }
-        used = std::accumulate(counts.begin(), counts.end(), 0);
-        while (used != total) {
-            auto it = std::max_element(counts.begin(), counts.end());
-            if (used > total) {
-                if (*it <= 1)
-                    break;
-                --*it;
-                --used;
-            } else {
-                ++*it;
-                ++used;
-            }
-        }
-    }
+    if (counts.size() != pieces.size())
+        counts = lengthShares(pieces, total);
     Poly2 out;
     for (std::size_t k = 0; k < pieces.size(); ++k) {
         Poly2 r = resample(pieces[k], counts[k]);
@@ -166,31 +172,8 @@ void referenceCounts(const Section& s, int nWet, int nDry, std::vector<int>& wet
 {
     std::vector<Poly2> wet, dry;
     splitSection(s, wet, dry);
-    auto alloc = [](const std::vector<Poly2>& pcs, int total) {
-        Poly2 dummy;
-        std::vector<int> c;
-        double L = 0;
-        for (const auto& p : pcs)
-            L += polyLength(p);
-        for (const auto& p : pcs)
-            c.push_back(std::max(1, static_cast<int>(std::lround(total * polyLength(p) / L))));
-        int used = std::accumulate(c.begin(), c.end(), 0);
-        while (used != total && !c.empty()) {
-            auto it = std::max_element(c.begin(), c.end());
-            if (used > total) {
-                if (*it <= 1)
-                    break;
-                --*it;
-                --used;
-            } else {
-                ++*it;
-                ++used;
-            }
-        }
-        return c;
-    };
-    wetRef = alloc(wet, nWet);
-    dryRef = alloc(dry, nDry);
+    wetRef = lengthShares(wet, nWet);
+    dryRef = lengthShares(dry, nDry);
 }
 
 namespace {
