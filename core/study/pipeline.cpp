@@ -40,9 +40,9 @@ double secondsSince(Clock::time_point t0)
 /// Revision of the panel method's numerics within a release: bump it whenever a change moves
 /// any computed coefficient (quadrature rules, tolerances, formulation), so that caches
 /// written by the earlier code are not reused. 2: 2 × 2 Gauss points for far panels with
-/// 0.25 < K·radius <= 1 (were 3 × 3). 3: rows hold the encounter-frequency scattering sets. 4: Haskind/energy identity and
-/// thin-part warnings stored with the rows (finite depth in the solver; deep-water arithmetic
-/// unchanged).
+/// 0.25 < K·radius <= 1 (were 3 × 3). 3: rows hold the encounter-frequency scattering sets. 4:
+/// Haskind/energy identity and thin-part warnings stored with the rows (finite depth in the solver;
+/// deep-water arithmetic unchanged).
 constexpr int kPanelMethodRevision = 4;
 
 /// Solver identity for cache keys: a change of the panel method must change this string.
@@ -407,54 +407,6 @@ HydroDatabase solveConfiguration(const std::string& label, const std::vector<Hyd
     return db;
 }
 
-/// The motion systems of the three solutions. "Alone" is the ship and the boat without
-/// hydrodynamic interaction but still joined by the boat's alongside lines (motion/alongside.h):
-/// ship and boat are both the two-body system over `alone` (ship = block 0, boat = block 1).
-struct Systems {
-    MotionSystem pair, ship, boat;
-    std::shared_ptr<HydroDatabase> alone; ///< the two alone databases, block diagonal
-};
-
-Systems makeSystems(const StudyResults& r, std::vector<std::string>& warnings)
-{
-    const StudySetup& s = r.setup;
-    VesselModelOptions vo;
-    vo.rho = s.study.rho;
-    vo.g = s.study.g;
-    Systems sys;
-    auto body = [&](const StudyVessel& v, const HydroDatabase& db, int index) {
-        VesselDynamics d = makeVesselDynamics(v.vessel, v.prepared.buoyancy, db, index, vo);
-        for (auto& w : d.warnings)
-            warnings.push_back(v.vessel.name + ": " + w);
-        return d.body;
-    };
-    sys.pair.hydro = &r.pair;
-    sys.pair.bodies = {body(s.ship, r.pair, 0), body(s.boat, r.pair, 1)};
-    // The boat's lines/fenders/helm hold it alongside: the same coupling in both configurations.
-    const Vessel& boat = s.boat.vessel;
-    if (!boat.alongsideStiffness.isZero() || !boat.alongsideDamping.isZero()) {
-        sys.pair.couplingStiffness = alongsideCoupling(
-            boat.alongsideStiffness, Eigen::Vector3d::Zero(), s.boatPosition, s.boatYaw);
-        sys.pair.couplingDamping = alongsideCoupling(boat.alongsideDamping, Eigen::Vector3d::Zero(),
-                                                     s.boatPosition, s.boatYaw);
-    }
-    sys.alone =
-        std::make_shared<HydroDatabase>(combineWithoutInteraction(r.shipAlone, r.boatAlone));
-    sys.ship.hydro = sys.alone.get();
-    sys.ship.bodies = {body(s.ship, r.shipAlone, 0), body(s.boat, r.boatAlone, 0)};
-    // Alone, the ship is the ship without the boat: the lines' reaction on it (a 7 t boat on a
-    // 3700 t ship) is left out (rows 1-6 zero), so that its motions are exactly those of the
-    // ship alone; the boat is held relative to that ship motion.
-    sys.ship.couplingStiffness = sys.pair.couplingStiffness;
-    sys.ship.couplingDamping = sys.pair.couplingDamping;
-    if (sys.ship.couplingStiffness.size())
-        sys.ship.couplingStiffness.topRows(6).setZero();
-    if (sys.ship.couplingDamping.size())
-        sys.ship.couplingDamping.topRows(6).setZero();
-    sys.boat = sys.ship;
-    return sys;
-}
-
 /// Motions of every cell for one system: per speed and heading, the amplitude-dependent roll
 /// damping of each body is linearised for the sea (long-crested spectrum of the mean
 /// direction), then the equations are solved at every wave frequency.
@@ -693,7 +645,7 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
     const SeaCondition sea = studySeaCondition(st);
     auto t0 = Clock::now();
     feedback.stage("motions");
-    Systems sys = makeSystems(r, r.warnings);
+    StudyMotionSystems sys = studyMotionSystems(r, r.warnings);
     const std::array<std::string, 3> motionKeys = {
         motionKey(r.provenance[0].key, sys.pair, {&r.setup.ship, &r.setup.boat}, st),
         motionKey(r.provenance[1].key + r.provenance[2].key, sys.ship,
@@ -777,6 +729,46 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
 }
 
 } // namespace
+
+StudyMotionSystems studyMotionSystems(const StudyResults& r, std::vector<std::string>& warnings)
+{
+    const StudySetup& s = r.setup;
+    VesselModelOptions vo;
+    vo.rho = s.study.rho;
+    vo.g = s.study.g;
+    StudyMotionSystems sys;
+    auto body = [&](const StudyVessel& v, const HydroDatabase& db, int index) {
+        VesselDynamics d = makeVesselDynamics(v.vessel, v.prepared.buoyancy, db, index, vo);
+        for (auto& w : d.warnings)
+            warnings.push_back(v.vessel.name + ": " + w);
+        return d.body;
+    };
+    sys.pair.hydro = &r.pair;
+    sys.pair.bodies = {body(s.ship, r.pair, 0), body(s.boat, r.pair, 1)};
+    // The boat's lines/fenders/helm hold it alongside: the same coupling in both configurations.
+    const Vessel& boat = s.boat.vessel;
+    if (!boat.alongsideStiffness.isZero() || !boat.alongsideDamping.isZero()) {
+        sys.pair.couplingStiffness = alongsideCoupling(
+            boat.alongsideStiffness, Eigen::Vector3d::Zero(), s.boatPosition, s.boatYaw);
+        sys.pair.couplingDamping = alongsideCoupling(boat.alongsideDamping, Eigen::Vector3d::Zero(),
+                                                     s.boatPosition, s.boatYaw);
+    }
+    sys.alone =
+        std::make_shared<HydroDatabase>(combineWithoutInteraction(r.shipAlone, r.boatAlone));
+    sys.ship.hydro = sys.alone.get();
+    sys.ship.bodies = {body(s.ship, r.shipAlone, 0), body(s.boat, r.boatAlone, 0)};
+    // Alone, the ship is the ship without the boat: the lines' reaction on it (a 7 t boat on a
+    // 3700 t ship) is left out (rows 1-6 zero), so that its motions are exactly those of the
+    // ship alone; the boat is held relative to that ship motion.
+    sys.ship.couplingStiffness = sys.pair.couplingStiffness;
+    sys.ship.couplingDamping = sys.pair.couplingDamping;
+    if (sys.ship.couplingStiffness.size())
+        sys.ship.couplingStiffness.topRows(6).setZero();
+    if (sys.ship.couplingDamping.size())
+        sys.ship.couplingDamping.topRows(6).setZero();
+    sys.boat = sys.ship;
+    return sys;
+}
 
 const PolarGrid& StudyResults::grid(const std::string& parameter,
                                     const std::string& configuration) const

@@ -141,6 +141,19 @@ struct StudyResults {
     const PolarGrid& grid(const std::string& parameter, const std::string& configuration) const;
 };
 
+/// The motion systems of the three solutions of a run (what runStudy solves). "Alone" is the
+/// ship and the boat without hydrodynamic interaction but still joined by the boat's alongside
+/// lines (motion/alongside.h): `ship` and `boat` are both the two-body system over `alone`
+/// (ship = block 0, boat = block 1; the lines' reaction on the ship left out). The systems
+/// point into `results` (pair) and into `alone`: keep both alive while they are used. The
+/// vessels' model warnings are appended to `warnings`.
+struct StudyMotionSystems {
+    MotionSystem pair, ship, boat;
+    std::shared_ptr<HydroDatabase> alone; ///< the two alone databases, block diagonal
+};
+StudyMotionSystems studyMotionSystems(const StudyResults& results,
+                                      std::vector<std::string>& warnings);
+
 /// Runs the whole pipeline. Refuses a statically unstable vessel (prepareStudy with
 /// StabilityRule::Require) before any work. The warnings say when the cache is used read-only
 /// (results computed but not stored) or a damaged cache file was set aside.

@@ -70,7 +70,7 @@ std::vector<cd> polesFromEigen(const Eigen::MatrixXd& h)
 }
 
 struct Data {
-    std::vector<cd> s; ///< normalised i ω / ω_ref, the first is 0
+    std::vector<cd> s; ///< normalised i ω / ω_ref (with K(0) = 0: the first is 0)
     std::vector<cd> f; ///< normalised values, the first is 0
     std::vector<double> weight;
 };
@@ -231,9 +231,11 @@ RationalKernel fitRationalKernel(const std::vector<double>& omegas, const std::v
     if (fRef == 0.0)
         return best; // identically zero: no states
     Data d;
-    d.s.emplace_back(0.0, 0.0);
-    d.f.emplace_back(0.0, 0.0);
-    d.weight.push_back(std::sqrt(double(omegas.size()))); // K(0) = 0 weighs like the data
+    if (o.zeroAtOrigin) {
+        d.s.emplace_back(0.0, 0.0);
+        d.f.emplace_back(0.0, 0.0);
+        d.weight.push_back(std::sqrt(double(omegas.size()))); // K(0) = 0 weighs like the data
+    }
     for (std::size_t k = 0; k < omegas.size(); ++k) {
         d.s.emplace_back(0.0, omegas[k] / wRef);
         d.f.push_back(values[k] / fRef);

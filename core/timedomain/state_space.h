@@ -7,7 +7,9 @@
 //
 // Complex poles come in conjugate pairs and are stored once (Im p > 0), the pair contributing
 // 2 Re(r z); real poles have real residues and contribute r z. Strictly proper (K(iω) ~
-// K(0)/(iω) at high ω, no direct term) and fitted with the zero-frequency point K(0) = 0.
+// K(0)/(iω) at high ω, no direct term) and fitted with the zero-frequency point K(0) = 0
+// (VectorFitOptions::zeroAtOrigin; the forward-speed memory has a finite K(0) and is fitted
+// without it).
 //
 // Identification in the frequency domain (Perez & Fossen 2008, "Time- vs. frequency-domain
 // identification of parametric radiation force models for marine structures at zero speed",
@@ -46,6 +48,9 @@ struct VectorFitOptions {
     int maxOrder = 20;
     double tolerance = 0.01; ///< target relative RMS error
     int iterations = 30;     ///< pole relocations per order
+    /// Fit with the point K(0) = 0 (zero speed: B(0) = 0 and ω (A − A∞) -> 0). False for the
+    /// forward-speed memory, whose K(0) is finite (study/study_simulation.h).
+    bool zeroAtOrigin = true;
 };
 
 /// Fits K(iω) = values at omegas (> 0, ascending, >= 3) as above. Throws InputError on bad

@@ -16,3 +16,11 @@ davit_add_test(NAME test_cli_inputs SOURCES test_cli_inputs.cpp LIBS Qt6::Core L
                TIMEOUT 600)
 target_compile_definitions(test_cli_inputs PRIVATE DAVIT_CLI="$<TARGET_FILE:davit-cli>")
 add_dependencies(test_cli_inputs davit-cli)
+# `davit-cli simulate` end to end (issue 21 phase 2): files and JSON keys, same seed = same
+# bytes, refused inputs (script: simulate_test.cmake; tests/data/study/simulate).
+add_test(NAME test_cli_simulate
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:davit-cli>
+                 -DDATA=${PROJECT_SOURCE_DIR}/tests/data/study/simulate
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/simulate_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.cmake)
+set_tests_properties(test_cli_simulate PROPERTIES LABELS unit TIMEOUT 600)

@@ -1,0 +1,198 @@
+// Time-domain simulation of a study cell (issue 21 phase 2, core/study/study_simulation.h) in
+// the linear limit: with --linear (linearised roll damping, linear restoring) the time-domain
+// RMS of every launch-and-recovery parameter and of both rolls must equal the frequency-domain
+// RMS of the same cell and configuration (the study's own statistics, StudyResults) within 3 %
+// (issue 21), for the interacting pair and for the vessels alone.
+//
+// Study: tests/data/study/simulate/linear.davit (box ship 20 x 4 x 1.5 m with external surge,
+// sway and yaw springs; box boat 5 x 2 x 0.5 m on alongside lines; JONSWAP Hs 0.3 m, Tp 5 s;
+// wave frequencies 0.3-3.0 rad/s by 0.02 so that the trapezoid of the frequency domain resolves
+// the boat's roll peak). Zero speed, μ = 135°.
+//
+// Statistical uncertainty of an RMS from a record of length T of a Gaussian process with
+// one-sided spectrum S_x(ω): sd(σ̂)/σ ≈ sqrt(π / (2 T B_eff)), B_eff = (∫S_x)² / ∫S_x² (rad/s),
+// divided by √N for N seeds pooled (test_linear_limit.cpp of core/timedomain derives it; the
+// deterministic-amplitude realisation scatters less, so it is an upper bound). S_x is the
+// frequency domain's response spectrum of the cell (larResponseSpectrum). The test prints it
+// and requires 3 of it below the 3 % tolerance, so that a correct model cannot fail by chance
+// and a wrong one can.
+#ifndef Q_MOC_RUN
+#include "base/error.h"
+#include "base/units.h"
+#include "ops/lar_statistics.h"
+#include "study/pipeline.h"
+#include "study/study_simulation.h"
+#endif
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace davit;
+
+namespace {
+
+std::string studyPath()
+{
+    return std::string(DAVIT_TEST_DATA) + "/study/simulate/linear.davit";
+}
+
+/// B_eff (rad/s) of the frequency-domain response spectrum of a cell.
+double effectiveBandwidth(const StudyResults& r, Configuration c, LarParameter p, int is, int ih)
+{
+    const std::vector<double> s =
+        larResponseSpectrum(r.transfer, studySeaCondition(r.setup.study), c, p, is, ih);
+    const std::vector<double>& w = r.transfer.omegas;
+    double s1 = 0.0, s2 = 0.0;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) { // trapezoid
+        const double h = w[i + 1] - w[i];
+        s1 += 0.5 * h * (s[i] + s[i + 1]);
+        s2 += 0.5 * h * (s[i] * s[i] + s[i + 1] * s[i + 1]);
+    }
+    return s1 * s1 / s2;
+}
+
+} // namespace
+
+class TestStudySimulation : public QObject {
+    Q_OBJECT
+private:
+    StudyResults m_results;
+
+    void linearLimit(Configuration configuration)
+    {
+        SimulationRequest q;
+        q.speed = 0.0;
+        q.heading = degToRad(135.0);
+        q.duration = 8000.0;
+        q.timeStep = 0.05;
+        q.linear = true;
+        q.configuration = configuration;
+        const int nSeeds = 8;
+        std::array<double, kLarParameterCount> sum2{}, sum4{};
+        double record = 0.0;
+        for (int seed = 1; seed <= nSeeds; ++seed) {
+            q.seed = std::uint64_t(seed);
+            NullFeedback fb;
+            const StudySimulation s = simulateStudyCell(m_results, q, fb);
+            record = q.duration - s.result.statisticsStart;
+            for (int p = 0; p < kLarParameterCount; ++p) {
+                sum2[std::size_t(p)] += std::pow(s.timeDomain[std::size_t(p)].rms, 2);
+                sum4[std::size_t(p)] += std::pow(s.timeDomain[std::size_t(p)].rms, 4);
+            }
+            if (seed == 1) {
+                qInfo("%s: memory %d pairs, %d complex states, max fit error %.2f %%, "
+                      "statistics from %.0f s",
+                      toString(configuration), int(s.result.memory.entries.size()),
+                      s.result.memory.nComplexStates(), 100 * s.result.memory.maxFitError(),
+                      s.result.statisticsStart);
+                for (const auto& w : s.warnings)
+                    qInfo("  warning: %s", w.c_str());
+            }
+        }
+        for (const LarParameterInfo& info : larParameters()) {
+            const std::size_t p = std::size_t(index(info.id));
+            const double td = std::sqrt(sum2[p] / nSeeds);
+            const double fd = m_results.statistics.rmsOf(configuration, info.id)(0, 1);
+            const double bEff = effectiveBandwidth(m_results, configuration, info.id, 0, 1);
+            const double sigma = std::sqrt(kPi / (2.0 * record * bEff)) / std::sqrt(nSeeds);
+            // Observed: the scatter of the per-seed σ̂² (sd of the mean, relative, halved for σ).
+            const double m2 = sum2[p] / nSeeds, v2 = sum4[p] / nSeeds - m2 * m2;
+            const double observed =
+                0.5 * std::sqrt(std::max(0.0, v2) * nSeeds / (nSeeds - 1)) / m2 / std::sqrt(nSeeds);
+            qInfo("%-40s TD %.5g  FD %.5g %s  %+6.2f %%  (B_eff %.3f rad/s, 1σ bound %.2f %%, "
+                  "observed %.2f %%)",
+                  info.name, td * info.edgeScale, fd * info.edgeScale, info.unit,
+                  100 * (td / fd - 1), bEff, 100 * sigma, 100 * observed);
+            QVERIFY2(3.0 * sigma < 0.03, info.name);
+            QVERIFY2(std::abs(td / fd - 1) < 0.03, info.name);
+        }
+    }
+
+private slots:
+    void initTestCase()
+    {
+        NullFeedback fb;
+        m_results = runStudy(readStudy(studyPath()), PipelineOptions{}, fb);
+    }
+
+    void linearLimitWithInteraction() { linearLimit(Configuration::Interaction); }
+    void linearLimitAlone() { linearLimit(Configuration::Alone); }
+
+    void sameSeedSameRecordOtherSeedOther()
+    {
+        SimulationRequest q;
+        q.heading = degToRad(90.0);
+        q.duration = 100.0;
+        q.timeStep = 0.1;
+        q.seed = 7;
+        NullFeedback fb;
+        const StudySimulation a = simulateStudyCell(m_results, q, fb);
+        const StudySimulation b = simulateStudyCell(m_results, q, fb);
+        q.seed = 8;
+        const StudySimulation c = simulateStudyCell(m_results, q, fb);
+        // Identity: the same inputs give the same doubles (one thread, no randomness but the
+        // seeded generator).
+        QVERIFY(a.parameters == b.parameters);
+        QVERIFY(a.result.position == b.result.position);
+        QVERIFY((a.parameters - c.parameters).cwiseAbs().maxCoeff() > 0.0);
+    }
+
+    void requestOutsideTheStudyIsRefused()
+    {
+        const Study& st = m_results.setup.study;
+        auto refused = [&](SimulationRequest q, const char* needle) {
+            try {
+                checkSimulationRequest(st, q);
+            } catch (const InputError& e) {
+                const std::string m = e.what();
+                qInfo("  %s", m.c_str());
+                return m.find(needle) != std::string::npos;
+            }
+            return false;
+        };
+        SimulationRequest q;
+        q.heading = degToRad(135.0);
+        QVERIFY(!refused(q, ""));
+        SimulationRequest bad = q;
+        bad.speed = knotsToMs(3.0);
+        QVERIFY(refused(bad, "0, 2 kn"));
+        bad = q;
+        bad.heading = degToRad(100.0);
+        QVERIFY(refused(bad, "90, 135, 180"));
+        bad = q;
+        bad.heading = degToRad(135.0 - 360.0); // same direction: accepted
+        QVERIFY(!refused(bad, ""));
+        bad = q;
+        bad.duration = 0.0;
+        QVERIFY(refused(bad, "0 < T"));
+        bad = q;
+        bad.timeStep = 200.0;
+        QVERIFY(refused(bad, "dt <= 90 s"));
+        bad = q;
+        bad.timeStep = 1e-4;
+        QVERIFY(refused(bad, "2e6"));
+    }
+
+    void staticallyUnstableSpeedIsRefused()
+    {
+        // At 2 kn the Munk moment −U² A22(0) of the box ship (A22(0) ~ 1e5 kg, U² = 1.06 m²/s²)
+        // exceeds its yaw spring (33721 N m/rad): the time domain would diverge; refused.
+        SimulationRequest q;
+        q.speed = knotsToMs(2.0);
+        q.heading = degToRad(180.0);
+        q.duration = 100.0;
+        NullFeedback fb;
+        try {
+            simulateStudyCell(m_results, q, fb);
+            QFAIL("a statically unstable model was simulated");
+        } catch (const InputError& e) {
+            qInfo("  %s", e.what());
+            QVERIFY(std::string(e.what()).find("statically unstable") != std::string::npos);
+            QVERIFY(std::string(e.what()).find("in box ship yaw") != std::string::npos);
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestStudySimulation)
+#include "test_study_simulation.moc"
