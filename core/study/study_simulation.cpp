@@ -403,6 +403,14 @@ StudySimulation simulateStudyCell(const StudyResults& r, const SimulationRequest
 
 namespace {
 
+/// ASCII column name: parameter name and edge unit ("m_s2", "m_s", "m", "deg").
+std::string seriesColumn(const LarParameterInfo& info)
+{
+    const std::string u = info.unit;
+    const std::string ascii = u == "m/s²" ? "m_s2" : u == "m/s" ? "m_s" : u;
+    return std::string(info.name) + "_" + ascii;
+}
+
 void writeTimeSeries(const StudySimulation& s, const std::filesystem::path& path)
 {
     const TimeDomainResult& r = s.result;
@@ -415,10 +423,8 @@ void writeTimeSeries(const StudySimulation& s, const std::filesystem::path& path
     f.write("time_s");
     for (const std::string& m : s.modeNames)
         f.write("," + m);
-    for (const LarParameterInfo& info : larParameters()) {
-        const bool roll = info.edgeScale != 1.0;
-        f.write(std::string(",") + info.name + "_" + (roll ? "deg" : info.siUnit));
-    }
+    for (const LarParameterInfo& info : larParameters())
+        f.write(std::string(",") + seriesColumn(info));
     f.write(",wave_elevation_m,surface_below_crane_tip_m\n");
     for (std::size_t k = 0; k < r.time.size(); ++k) {
         const Eigen::Index i = Eigen::Index(k);

@@ -70,7 +70,7 @@ if(NOT conf STREQUAL "alone")
 endif()
 
 file(STRINGS ${WORK}/a/timeseries.csv header REGEX "^time_s,")
-foreach(col ship_surge_m boat_yaw_rad crane_tip_vertical_acceleration_m/s² boat_roll_deg
+foreach(col ship_surge_m boat_yaw_rad crane_tip_vertical_acceleration_m_s2 relative_lateral_velocity_m_s boat_roll_deg
             ship_roll_deg relative_lateral_displacement_m wave_elevation_m
             surface_below_crane_tip_m)
   string(FIND "${header}" "${col}" at)
