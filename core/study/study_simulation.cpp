@@ -14,9 +14,11 @@
 #include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 
 namespace davit {
@@ -161,11 +163,76 @@ void checkStaticStability(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& st
     }
 }
 
+/// The frequency domain's force (6N) and η(P) at the study's wave frequencies for one heading,
+/// and their interpolation at any ω of the band: linear in ω after removing the phase of the
+/// incident wave at each body's reference point (η: at the point below P), as coefficients.h
+/// interpolates the database. At speed the encounter-frequency scattering exists only for the
+/// study's wave frequencies (the scattering plan), so a force at another ω would fall back to
+/// the zero-speed diffraction model; interpolating the frequency domain's own values keeps the
+/// time domain on the same model.
+class GridRao {
+public:
+    GridRao(const MotionSystem& sys, const StudySetup& setup, double speed, int heading)
+        : m_omegas(setup.study.omegas), m_heading(sys.hydro->headings[std::size_t(heading)]),
+          m_g(setup.study.g), m_depth(setup.study.depth)
+    {
+        m_points = {Eigen::Vector2d::Zero(), setup.boatPosition.head<2>(),
+                    setup.surfacePointBelowP.head<2>()};
+        const bool field = !sys.hydro->fieldPoints.empty();
+        for (double w : m_omegas) {
+            const MotionSolution m = solveMotions(sys, speed, heading, w);
+            Eigen::VectorXcd f = assembleMotions(sys, speed, heading, w).force;
+            const cd eta = field ? freeSurfaceElevation(sys, m, 0).total() : cd(0.0);
+            Eigen::VectorXcd v(f.size() + 1);
+            v << f, eta;
+            m_values.push_back(removePhase(v, w, -1.0));
+        }
+    }
+    /// Force (6N) and η(P) (last entry) at ω inside the study's band.
+    Eigen::VectorXcd at(double omega) const
+    {
+        const auto it = std::upper_bound(m_omegas.begin(), m_omegas.end(), omega);
+        const std::size_t i = std::min<std::size_t>(
+            std::max<std::ptrdiff_t>(it - m_omegas.begin(), 1) - 1, m_omegas.size() - 2);
+        const double t =
+            std::clamp((omega - m_omegas[i]) / (m_omegas[i + 1] - m_omegas[i]), 0.0, 1.0);
+        return removePhase((1.0 - t) * m_values[i] + t * m_values[i + 1], omega, 1.0);
+    }
+
+private:
+    /// Multiplies by the incident phase e^{∓ik(x cos μ + y sin μ)} of each block's point
+    /// (sign −1 removes it, +1 restores it).
+    Eigen::VectorXcd removePhase(Eigen::VectorXcd v, double omega, double sign) const
+    {
+        const double k = waveNumber(omega, m_g, m_depth);
+        for (Eigen::Index r = 0; r < v.size(); ++r) {
+            const Eigen::Vector2d& p =
+                m_points[r == v.size() - 1 ? 2 : std::min<std::size_t>(std::size_t(r / 6), 1)];
+            const double phase = -k * (p.x() * std::cos(m_heading) + p.y() * std::sin(m_heading));
+            v(r) *= std::polar(1.0, sign * phase);
+        }
+        return v;
+    }
+    std::vector<double> m_omegas;
+    double m_heading, m_g, m_depth;
+    std::vector<Eigen::Vector2d> m_points;
+    std::vector<Eigen::VectorXcd> m_values;
+};
+
 /// The time-domain input of a cell: bodies, couplings, radiation at speed, sea and excitation.
 struct CellModel {
     MotionSystem system; ///< linearised for the cell's sea (roll damping)
     TimeDomainInput input;
+    std::map<int, GridRao> raos; ///< per heading index of the sea's directions
     std::vector<std::string> warnings;
+
+    const GridRao& rao(const StudySetup& setup, double speed, int heading)
+    {
+        auto it = raos.find(heading);
+        if (it == raos.end())
+            it = raos.emplace(heading, GridRao(system, setup, speed, heading)).first;
+        return it->second;
+    }
 };
 
 /// Fills `cm` (whose system the excitation refers to: it must stay where it is).
@@ -247,9 +314,10 @@ void buildCellModel(CellModel& cm, const StudyResults& r, const StudyMotionSyste
     in.sea.g = st.g;
     in.sea.depth = st.depth;
     in.g = st.g;
-    in.excitation = [&sys, &q](double omega, double mu) {
-        return Eigen::VectorXcd(
-            assembleMotions(sys, q.speed, findHeading(*sys.hydro, mu), omega).force);
+    in.excitation = [&cm, &r, &q](double omega, double mu) {
+        const Eigen::VectorXcd v =
+            cm.rao(r.setup, q.speed, findHeading(*cm.system.hydro, mu)).at(omega);
+        return Eigen::VectorXcd(v.head(v.size() - 1));
     };
     in.elevationPoints = {Eigen::Vector2d::Zero()};
     in.duration = q.duration;
@@ -257,18 +325,16 @@ void buildCellModel(CellModel& cm, const StudyResults& r, const StudyMotionSyste
 }
 
 /// η(P) and dη(P)/dt (2 x nT) from the frequency-domain wave field of the configuration.
-Eigen::MatrixXd surfaceBelowP(const CellModel& cm, const SimulationRequest& q, int nT,
-                              Feedback& feedback)
+Eigen::MatrixXd surfaceBelowP(CellModel& cm, const StudySetup& setup, const SimulationRequest& q,
+                              int nT, Feedback& feedback)
 {
     const IrregularSea sea(*cm.input.spectrum, cm.input.sea); // the same components (seed)
     const auto& comps = sea.components();
     Eigen::MatrixXcd h(2, Eigen::Index(comps.size()));
     for (std::size_t c = 0; c < comps.size(); ++c) {
         const int ih = findHeading(*cm.system.hydro, comps[c].heading);
-        const MotionSolution m = solveMotions(cm.system, q.speed, ih, comps[c].omega);
-        const cd eta = cm.system.hydro->fieldPoints.empty()
-                           ? cd(0.0)
-                           : freeSurfaceElevation(cm.system, m, 0).total();
+        const Eigen::VectorXcd v = cm.rao(setup, q.speed, ih).at(comps[c].omega);
+        const cd eta = v(v.size() - 1);
         h(0, Eigen::Index(c)) = eta;
         h(1, Eigen::Index(c)) = cd(0.0, comps[c].omegaE) * eta;
     }
@@ -308,6 +374,49 @@ Eigen::MatrixXd larSeries(const TimeDomainResult& r, const LarGeometry& geo,
     return p;
 }
 
+/// StudySimulation::transferDeviation (linear model: the roll damping as linearised).
+std::vector<double> transferDeviation(const CellModel& cm, const RadiationStateSpace& memory,
+                                      const SimulationRequest& q, int ih,
+                                      const std::vector<double>& omegas)
+{
+    const TimeDomainInput& in = cm.input;
+    const int n = in.nModes();
+    Eigen::MatrixXd mass = memory.addedMassInfinity, damp = in.couplingDamping,
+                    stiff = in.couplingStiffness;
+    for (int b = 0; b < static_cast<int>(in.bodies.size()); ++b) {
+        const TimeDomainBody& tb = in.bodies[std::size_t(b)];
+        mass.block<6, 6>(6 * b, 6 * b) += tb.mass;
+        stiff.block<6, 6>(6 * b, 6 * b) += tb.stiffness;
+        damp.block<6, 6>(6 * b, 6 * b) += tb.externalDamping;
+        damp(6 * b + 3, 6 * b + 3) += tb.linearRollDamping;
+    }
+    std::vector<Eigen::VectorXcd> fd, td;
+    for (double omega : omegas) {
+        const MotionEquations eq = assembleMotions(cm.system, q.speed, ih, omega);
+        const double w = std::abs(eq.omegaE);
+        Eigen::MatrixXcd k = Eigen::MatrixXcd::Zero(n, n);
+        for (const MemoryEntry& e : memory.entries)
+            k(e.row, e.col) = e.kernel.evaluate(w);
+        const Eigen::MatrixXcd d =
+            (-w * w * mass + stiff).cast<cd>() + cd(0.0, w) * (k + damp.cast<cd>());
+        const bool following = eq.omegaE < 0.0;
+        Eigen::VectorXcd x =
+            d.partialPivLu().solve(following ? Eigen::VectorXcd(eq.force.conjugate()) : eq.force);
+        td.push_back(following ? Eigen::VectorXcd(x.conjugate()) : x);
+        fd.push_back(solveMotions(cm.system, q.speed, ih, omega).xi);
+    }
+    std::vector<double> dev(std::size_t(n), 0.0);
+    for (int m = 0; m < n; ++m) {
+        double peak = 0.0, worst = 0.0;
+        for (std::size_t k = 0; k < fd.size(); ++k) {
+            peak = std::max(peak, std::abs(fd[k](m)));
+            worst = std::max(worst, std::abs(td[k](m) - fd[k](m)));
+        }
+        dev[std::size_t(m)] = peak > 0.0 ? worst / peak : 0.0;
+    }
+    return dev;
+}
+
 } // namespace
 
 void checkSimulationRequest(const Study& st, const SimulationRequest& q)
@@ -321,6 +430,11 @@ void checkSimulationRequest(const Study& st, const SimulationRequest& q)
                              " is not a heading of the study",
                          num(radToDeg(q.heading)) + "°", listOf(st.headings, 180.0 / kPi) + "°",
                          "give one of the study's headings_deg or add it to the study");
+    if (st.omegas.size() < 2)
+        throw InputError("the study's omega_rad_s has one wave frequency: a time-domain sea "
+                         "needs a band",
+                         std::to_string(st.omegas.size()) + " frequency", ">= 2",
+                         "give omega_rad_s as a range, e.g. {from: 0.2, to: 2.0, step: 0.05}");
     if (!(q.duration > 0.0 && q.duration <= 1e6))
         throw InputError("--duration must be positive and at most 1e6 s", num(q.duration) + " s",
                          "0 < T <= 1e6 s", "give the simulated time in seconds, e.g. 1800");
@@ -363,12 +477,15 @@ StudySimulation simulateStudyCell(const StudyResults& r, const SimulationRequest
         s.result = simulate(cm.input, sub);
     }
     s.warnings.insert(s.warnings.end(), s.result.warnings.begin(), s.result.warnings.end());
+    if (q.linear)
+        s.transferDeviation =
+            transferDeviation(cm, s.result.memory, cell, s.headingIndex, st.omegas);
     const int nT = static_cast<int>(s.result.time.size());
     feedback.stage("time domain: surface below the crane tip");
     Eigen::MatrixXd surface;
     {
         SubFeedback sub(feedback, 0.85, 0.97);
-        surface = surfaceBelowP(cm, cell, nT, sub);
+        surface = surfaceBelowP(cm, r.setup, cell, nT, sub);
     }
     s.surfaceBelowCraneTip = surface.row(0).transpose();
     for (const char* who : {"ship_", "boat_"})

@@ -26,11 +26,15 @@
 // the harmonic equivalent B44(v) = B₁ + (8/3π) B_q v between half and 1.5 times the linearised
 // amplitude v (zero for the percent-of-critical model, which is linear), and the roll restoring
 // becomes the hull's own ρg∇ GZ(φ) (mesh/stability.h: wet and dry hull, ±70° by 2°; only for
-// a vessel not yawed in the study frame). Excitation F(U, ω₀, μ) per wave component is the
-// frequency domain's force (assembleMotions); the sea's band is the study's wave frequencies.
-// η(P), the surface below the crane tip, is the frequency domain's linear wave field of the
-// configuration (incident + diffracted + radiated by the linear motions) realised with the same
-// components: exact in the linear limit, an approximation with nonlinear roll.
+// a vessel not yawed in the study frame). Excitation: the frequency domain's force F(U, ω₀, μ)
+// (assembleMotions) at the study's wave frequencies, interpolated linearly in ω₀ between them
+// after removing the incident phase at each vessel's reference point: at speed the
+// encounter-frequency scattering is solved only for the study's wave frequencies (the
+// scattering plan), and a force at another ω₀ would fall back to the zero-speed diffraction
+// model (measured: the boat's roll 40 % off at 4 kn). The sea's band is the study's wave
+// frequencies. η(P), the surface below the crane tip, is the frequency domain's linear wave
+// field of the configuration (incident + diffracted + radiated by the linear motions),
+// interpolated the same way: exact in the linear limit, an approximation with nonlinear roll.
 // A statically unstable model (an eigenvalue of (M + A∞)⁻¹(C + C_U) below zero, e.g. the Munk
 // moment at speed exceeding a yaw restraint) is refused with InputError before integrating.
 //
@@ -81,6 +85,12 @@ struct StudySimulation {
     Eigen::VectorXd surfaceBelowCraneTip; ///< η(P)(t), m
     std::array<SeriesStatistics, kLarParameterCount> timeDomain; ///< SI
     std::array<double, kLarParameterCount> frequencyDomainRms{}; ///< SI
+    /// Per mode, max over the study's wave frequencies of |ξ_TD − ξ_FD| / max |ξ_FD|: ξ_TD the
+    /// linear time-domain model's own transfer function (fitted memory, B∞, C_U, linearised
+    /// damping) and ξ_FD the frequency domain's (solveMotions) at this cell. The identity behind
+    /// the linear limit: small unless the state-space fit misses the database between its
+    /// frequencies.
+    std::vector<double> transferDeviation;
     std::vector<std::string> warnings;
     double seconds = 0.0; ///< model building and simulation (not the study run)
 };

@@ -7,7 +7,8 @@
 // Study: tests/data/study/simulate/linear.davit (box ship 20 x 4 x 1.5 m with external surge,
 // sway and yaw springs; box boat 5 x 2 x 0.5 m on alongside lines; JONSWAP Hs 0.3 m, Tp 5 s;
 // wave frequencies 0.3-3.0 rad/s by 0.02 so that the trapezoid of the frequency domain resolves
-// the boat's roll peak). Zero speed, μ = 135°.
+// the boat's roll peak). μ = 135°, zero speed; and at 4 kn with the ship on an autopilot
+// (ship_autopilot.json: a yaw spring above the Munk moment, README.md there).
 //
 // Statistical uncertainty of an RMS from a record of length T of a Gaussian process with
 // one-sided spectrum S_x(ω): sd(σ̂)/σ ≈ sqrt(π / (2 T B_eff)), B_eff = (∫S_x)² / ∫S_x² (rad/s),
@@ -58,11 +59,12 @@ class TestStudySimulation : public QObject {
     Q_OBJECT
 private:
     StudyResults m_results;
+    StudyResults m_atSpeed; ///< ship_autopilot.json, 0 and 4 kn
 
-    void linearLimit(Configuration configuration)
+    void linearLimit(const StudyResults& results, Configuration configuration, int is)
     {
         SimulationRequest q;
-        q.speed = 0.0;
+        q.speed = results.setup.study.speeds[std::size_t(is)];
         q.heading = degToRad(135.0);
         q.duration = 8000.0;
         q.timeStep = 0.05;
@@ -74,27 +76,30 @@ private:
         for (int seed = 1; seed <= nSeeds; ++seed) {
             q.seed = std::uint64_t(seed);
             NullFeedback fb;
-            const StudySimulation s = simulateStudyCell(m_results, q, fb);
+            const StudySimulation s = simulateStudyCell(results, q, fb);
             record = q.duration - s.result.statisticsStart;
             for (int p = 0; p < kLarParameterCount; ++p) {
                 sum2[std::size_t(p)] += std::pow(s.timeDomain[std::size_t(p)].rms, 2);
                 sum4[std::size_t(p)] += std::pow(s.timeDomain[std::size_t(p)].rms, 4);
             }
             if (seed == 1) {
-                qInfo("%s: memory %d pairs, %d complex states, max fit error %.2f %%, "
+                qInfo("%.3g kn, %s: memory %d pairs, %d complex states, max fit error %.2f %%, "
                       "statistics from %.0f s",
-                      toString(configuration), int(s.result.memory.entries.size()),
-                      s.result.memory.nComplexStates(), 100 * s.result.memory.maxFitError(),
-                      s.result.statisticsStart);
-                for (const auto& w : s.warnings)
-                    qInfo("  warning: %s", w.c_str());
+                      msToKnots(q.speed), toString(configuration),
+                      int(s.result.memory.entries.size()), s.result.memory.nComplexStates(),
+                      100 * s.result.memory.maxFitError(), s.result.statisticsStart);
+                QString dev;
+                for (double d : s.transferDeviation)
+                    dev += QString(" %1").arg(100 * d, 0, 'f', 2);
+                qInfo("  transfer deviation of the model per mode (%%):%s", qPrintable(dev));
             }
         }
+        std::string failed;
         for (const LarParameterInfo& info : larParameters()) {
             const std::size_t p = std::size_t(index(info.id));
             const double td = std::sqrt(sum2[p] / nSeeds);
-            const double fd = m_results.statistics.rmsOf(configuration, info.id)(0, 1);
-            const double bEff = effectiveBandwidth(m_results, configuration, info.id, 0, 1);
+            const double fd = results.statistics.rmsOf(configuration, info.id)(is, 1);
+            const double bEff = effectiveBandwidth(results, configuration, info.id, is, 1);
             const double sigma = std::sqrt(kPi / (2.0 * record * bEff)) / std::sqrt(nSeeds);
             // Observed: the scatter of the per-seed σ̂² (sd of the mean, relative, halved for σ).
             const double m2 = sum2[p] / nSeeds, v2 = sum4[p] / nSeeds - m2 * m2;
@@ -104,9 +109,10 @@ private:
                   "observed %.2f %%)",
                   info.name, td * info.edgeScale, fd * info.edgeScale, info.unit,
                   100 * (td / fd - 1), bEff, 100 * sigma, 100 * observed);
-            QVERIFY2(3.0 * sigma < 0.03, info.name);
-            QVERIFY2(std::abs(td / fd - 1) < 0.03, info.name);
+            if (!(3.0 * sigma < 0.03) || !(std::abs(td / fd - 1) < 0.03))
+                failed += std::string(failed.empty() ? "" : ", ") + info.name;
         }
+        QVERIFY2(failed.empty(), failed.c_str()); // every parameter printed first
     }
 
 private slots:
@@ -114,10 +120,17 @@ private slots:
     {
         NullFeedback fb;
         m_results = runStudy(readStudy(studyPath()), PipelineOptions{}, fb);
+        Study fast = readStudy(studyPath());
+        fast.ship = std::string(DAVIT_TEST_DATA) + "/study/simulate/ship_autopilot.json";
+        fast.speeds = {0.0, knotsToMs(4.0)};
+        m_atSpeed = runStudy(fast, PipelineOptions{}, fb);
     }
 
-    void linearLimitWithInteraction() { linearLimit(Configuration::Interaction); }
-    void linearLimitAlone() { linearLimit(Configuration::Alone); }
+    void linearLimitWithInteraction() { linearLimit(m_results, Configuration::Interaction, 0); }
+    void linearLimitAlone() { linearLimit(m_results, Configuration::Alone, 0); }
+    /// The forward-speed model (memory K_U without K(0) = 0, B∞(U), C_U; the excitation at
+    /// speed): 4 kn, μ = 135° (ω_e = ω + 0.71 k U).
+    void linearLimitAtSpeed() { linearLimit(m_atSpeed, Configuration::Interaction, 1); }
 
     void sameSeedSameRecordOtherSeedOther()
     {
