@@ -4,6 +4,6 @@ davit_add_test(NAME test_results_io SOURCES test_results_io.cpp LIBS davit_study
 davit_add_test(NAME test_pipeline_cache SOURCES test_pipeline_cache.cpp LIBS davit_study
                LABELS unit TIMEOUT 120)
 # Time-domain simulation of a study cell (issue 21 phase 2): linear limit against the frequency
-# domain (pair and alone, 8 seeds x 133 min each), seeds, refused requests (a few minutes).
+# domain (pair and alone, 8 seeds x 133 min each, 167 min at speed), seeds, refused requests (a few minutes).
 davit_add_test(NAME test_study_simulation SOURCES test_study_simulation.cpp LIBS davit_study
                LABELS unit TIMEOUT 900)

@@ -61,12 +61,13 @@ private:
     StudyResults m_results;
     StudyResults m_atSpeed; ///< ship_autopilot.json, 0 and 4 kn
 
-    void linearLimit(const StudyResults& results, Configuration configuration, int is)
+    void linearLimit(const StudyResults& results, Configuration configuration, int is,
+                     double duration)
     {
         SimulationRequest q;
         q.speed = results.setup.study.speeds[std::size_t(is)];
         q.heading = degToRad(135.0);
-        q.duration = 8000.0;
+        q.duration = duration;
         q.timeStep = 0.05;
         q.linear = true;
         q.configuration = configuration;
@@ -126,11 +127,15 @@ private slots:
         m_atSpeed = runStudy(fast, PipelineOptions{}, fb);
     }
 
-    void linearLimitWithInteraction() { linearLimit(m_results, Configuration::Interaction, 0); }
-    void linearLimitAlone() { linearLimit(m_results, Configuration::Alone, 0); }
+    void linearLimitWithInteraction()
+    {
+        linearLimit(m_results, Configuration::Interaction, 0, 8000.0);
+    }
+    void linearLimitAlone() { linearLimit(m_results, Configuration::Alone, 0, 8000.0); }
     /// The forward-speed model (memory K_U without K(0) = 0, B∞(U), C_U; the excitation at
-    /// speed): 4 kn, μ = 135° (ω_e = ω + 0.71 k U).
-    void linearLimitAtSpeed() { linearLimit(m_atSpeed, Configuration::Interaction, 1); }
+    /// speed): 4 kn, μ = 135° (ω_e = ω + 0.71 k U). Longer records: the ship's roll is narrower
+    /// band there (B_eff 0.24 rad/s).
+    void linearLimitAtSpeed() { linearLimit(m_atSpeed, Configuration::Interaction, 1, 10000.0); }
 
     void sameSeedSameRecordOtherSeedOther()
     {
