@@ -1,7 +1,9 @@
 # `davit-cli simulate` end to end (issue 21 phase 2) on tests/data/study/simulate/linear.davit:
 #  - the files and the JSON keys of docs/cli.md ("simulate"), finite values;
 #  - the same seed gives the same timeseries.csv bytes, another seed other bytes;
-#  - bad input exits 1 with one line naming the value and the fix, and leaves no file in DIR.
+#  - bad input exits 1 with one line naming the value and the fix, and leaves no file in DIR
+#    (cell, duration, step, missing study, configuration, a statically unstable cell, a step
+#    beyond the Runge-Kutta bound).
 # Called with -DCLI=<davit-cli> -DDATA=<tests/data/study/simulate> -DWORK=<scratch folder>.
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
@@ -130,3 +132,6 @@ refused(missing_study "no_such.davit" ${DATA}/no_such.davit --speed-kn 0 ${ok})
 refused(configuration "alone or interaction" ${study} --speed-kn 0 ${ok} --configuration both)
 refused(unstable "statically unstable" ${study} --speed-kn 2 --heading-deg 180 --duration 100
         --seed 1)
+# Within --dt <= T/20 but beyond the Runge-Kutta stability bound of the model (known only after
+# the study run): refused with the largest allowed step, nothing written.
+refused(dt_unstable "Runge-Kutta stability" ${study} --speed-kn 0 ${ok} --dt 4)
