@@ -19,13 +19,14 @@ namespace fs = std::filesystem;
 
 const char* kUsage =
     "Usage: davit-cli simulate STUDY.davit --speed-kn S --heading-deg MU --duration T --seed N\n"
-    "                          --out DIR [--linear] [--dt DT] [--configuration "
-    "alone|interaction]\n"
+    "                          --out DIR [--linear] [--dt DT]\n"
+    "                          [--configuration interaction|alone|free_floating]\n"
     "                          [--components N] [--cache FILE | --no-cache] [--quiet]\n"
     "\n"
     "Simulates one cell (speed S, relative sea direction MU, both among the study's) in the\n"
-    "time domain: Cummins' equations of the pair (interaction, default) or of the two vessels\n"
-    "alone, with the forward-speed model of the cell, in an irregular sea realised from the\n"
+    "time domain: Cummins' equations of the pair (interaction, default), of the two vessels\n"
+    "alone (the boat held by its lines) or alone with the boat free-floating (no lines), with\n"
+    "the forward-speed model of the cell, in an irregular sea realised from the\n"
     "study's spectrum and spreading with seed N, for T seconds with step DT (default 0.05 s).\n"
     "Roll damping is quadratic and the roll restoring the hull's GZ curve unless --linear.\n"
     "The study's panel solutions come from the cache (or are computed as by `run`).\n"
@@ -73,13 +74,16 @@ SimulationRequest parseRequest(Args& args)
     }
     q.linear = args.flag("--linear");
     if (const auto c = args.option("--configuration")) {
-        if (*c == "alone")
-            q.configuration = Configuration::Alone;
-        else if (*c == "interaction")
-            q.configuration = Configuration::Interaction;
-        else
-            throw InputError("--configuration '" + *c + "' is unknown", *c, "alone or interaction",
-                             "give --configuration alone|interaction");
+        std::string names;
+        for (Configuration k : kConfigurations) {
+            if (*c == toString(k)) {
+                q.configuration = k;
+                return q;
+            }
+            names += std::string(names.empty() ? "" : "|") + toString(k);
+        }
+        throw InputError("--configuration '" + *c + "' is unknown", *c, names,
+                         "give --configuration " + names);
     }
     return q;
 }

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 namespace davit {
 
@@ -93,6 +94,79 @@ void readPlacement(JsonReader& r, Study& s)
     p->finish();
 }
 
+/// "crane" (CraneSpec): sides, pedestal, outreach [min, max] with max null for no limit, tip
+/// height, pinned tip. Absent: both sides, no reach check, the ship's "crane_tip" height.
+void readCrane(JsonReader& r, Study& s)
+{
+    auto c = r.optionalObject("crane");
+    if (!c)
+        return;
+    CraneSpec& k = s.crane;
+    if (c->has("sides")) {
+        const json& v = c->raw("sides");
+        if (!v.is_array() || v.empty())
+            c->fail("sides", "must be a list of \"starboard\" and/or \"port\"", describeJson(v));
+        k.starboard = k.port = false;
+        for (const json& x : v) {
+            const std::string side = x.is_string() ? x.get<std::string>() : std::string();
+            if (side == "starboard")
+                k.starboard = true;
+            else if (side == "port")
+                k.port = true;
+            else
+                c->fail("sides", "must list \"starboard\" and/or \"port\"",
+                        x.is_string() ? "\"" + printable(side) + "\"" : describeJson(x), {},
+                        "e.g. \"sides\": [\"starboard\", \"port\"]");
+        }
+    }
+    const auto point = [&](const std::string& key) {
+        const Eigen::VectorXd v = c->vector(key, 3);
+        return Eigen::Vector3d(v(0), v(1), v(2));
+    };
+    if (c->has("pedestal_m"))
+        k.pedestal = point("pedestal_m");
+    if (c->has("outreach_m")) {
+        const json& o = c->raw("outreach_m");
+        if (o.is_array() && o.size() == 2 && o[1].is_null()) { // [min, null]: no upper limit
+            if (!o[0].is_number())
+                c->fail("outreach_m", "must be [min, max] in metres (max null: no limit)",
+                        describeJson(o[0]) + " as min");
+            k.outreachMin = o[0].get<double>();
+            k.outreachMax = std::numeric_limits<double>::infinity();
+        } else {
+            const Eigen::VectorXd v = c->vector("outreach_m", 2);
+            k.outreachMin = v(0);
+            k.outreachMax = v(1);
+        }
+    }
+    if (c->has("tip_height_m"))
+        k.tipHeight = c->number("tip_height_m");
+    if (c->has("tip_m"))
+        k.pinnedTip = point("tip_m");
+    c->finish();
+}
+
+json craneToJson(const CraneSpec& k)
+{
+    json c;
+    json sides = json::array();
+    if (k.starboard)
+        sides.push_back("starboard");
+    if (k.port)
+        sides.push_back("port");
+    c["sides"] = sides;
+    if (k.pedestal)
+        c["pedestal_m"] = {k.pedestal->x(), k.pedestal->y(), k.pedestal->z()};
+    if (k.outreachMin > 0.0 || std::isfinite(k.outreachMax))
+        c["outreach_m"] = {k.outreachMin,
+                           std::isfinite(k.outreachMax) ? json(k.outreachMax) : json(nullptr)};
+    if (k.tipHeight)
+        c["tip_height_m"] = *k.tipHeight;
+    if (k.pinnedTip)
+        c["tip_m"] = {k.pinnedTip->x(), k.pinnedTip->y(), k.pinnedTip->z()};
+    return c;
+}
+
 void readSea(JsonReader& r, Study& s)
 {
     auto e = r.optionalObject("sea");
@@ -166,6 +240,16 @@ void Study::validate() const
     check(std::abs(placement.yaw) <= degToRad(360), "placement.yaw_deg", "is out of range",
           formatNumber(radToDeg(placement.yaw)) + " deg", "-360 .. 360 deg",
           "give the boat's heading relative to the ship in degrees");
+    check(crane.starboard || crane.port, "crane.sides", "lists no side: the crane serves none", {},
+          "starboard and/or port", "list the sides in crane.sides");
+    check(crane.outreachMin >= 0 && crane.outreachMax > crane.outreachMin, "crane.outreach_m",
+          "is an impossible outreach",
+          formatNumber(crane.outreachMin) + " .. " + formatNumber(crane.outreachMax) + " m",
+          "0 <= min < max", "give [min, max] horizontal reach from the slewing axis in metres");
+    check(!crane.tipHeight || (*crane.tipHeight > -50 && *crane.tipHeight < 200),
+          "crane.tip_height_m", "is out of range",
+          formatNumber(crane.tipHeight.value_or(0.0)) + " m", "-50 .. 200 m",
+          "give the tip's height above the calm waterline in metres");
     check(rho >= kRhoMin && rho <= kRhoMax, "environment.rho_kg_m3",
           "(water density) is out of range", formatNumber(rho) + " kg/m³",
           formatNumber(kRhoMin) + " .. " + formatNumber(kRhoMax) + " kg/m³",
@@ -247,6 +331,7 @@ Study studyFromJson(const std::string& text, const fs::path& file)
     s.ship = vesselPath(r, "ship", file);
     s.boat = vesselPath(r, "boat", file);
     readPlacement(r, s);
+    readCrane(r, s);
     if (auto e = r.optionalObject("environment")) {
         s.rho = e->number("rho_kg_m3", s.rho);
         s.g = e->number("g_m_s2", s.g);
@@ -319,6 +404,7 @@ std::string studyToJson(const Study& s, const fs::path& relativeTo)
                       {"gap_m", s.placement.gap},
                       {"longitudinal_offset_m", s.placement.longitudinalOffset},
                       {"yaw_deg", radToDeg(s.placement.yaw)}};
+    j["crane"] = craneToJson(s.crane);
     j["environment"] = {{"rho_kg_m3", s.rho}, {"g_m_s2", s.g}};
     if (std::isfinite(s.depth))
         j["environment"]["depth_m"] = s.depth;

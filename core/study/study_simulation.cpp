@@ -9,6 +9,7 @@
 #include "motion/forward_speed.h"
 #include "motion/vessel_model.h"
 #include "study/results_io.h"
+#include "study/study_motions.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -163,26 +164,60 @@ void checkStaticStability(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& st
     }
 }
 
+/// Refuses a model with a mode without restoring (a null vector of C + C_U + couplings: a
+/// free-floating boat without a helm in surge, sway or yaw). Started from rest, such a mode
+/// keeps a drift that nothing restores, and the fitted memory, whose K(0) = 0 is a weighted
+/// point of the fit and not exact, does not damp it (measured on the box boat of
+/// tests/data/study/simulate: boat surge growing to 100 m in 8000 s).
+void checkRestoringInEveryMode(const Eigen::MatrixXd& stiffness,
+                               const std::vector<std::string>& modeLabels)
+{
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(stiffness);
+    lu.setThreshold(1e-9);
+    if (lu.rank() == stiffness.rows())
+        return;
+    const Eigen::MatrixXd kernel = lu.kernel();
+    std::string modes;
+    for (Eigen::Index c = 0; c < kernel.cols(); ++c) {
+        Eigen::Index m = 0;
+        kernel.col(c).cwiseAbs().maxCoeff(&m);
+        modes += (c ? ", " : "") + modeLabels[std::size_t(m)];
+    }
+    throw InputError("the time-domain model has no restoring in " + modes +
+                         " (e.g. a free-floating boat without a helm): started from rest it "
+                         "drifts, and the fitted memory does not hold it",
+                     "restoring of rank " + std::to_string(lu.rank()) + " of " +
+                         std::to_string(stiffness.rows()),
+                     "a restoring in every mode",
+                     "give the vessel an external_stiffness in those modes (helm, autopilot), "
+                     "or simulate --configuration alone or interaction (the boat on its lines)");
+}
+
 /// The frequency domain's force (6N) and η(P) at the study's wave frequencies for one heading,
 /// and their interpolation at any ω of the band: linear in ω after removing the phase of the
 /// incident wave at each body's reference point (η: at the point below P), as coefficients.h
-/// interpolates the database. At speed the encounter-frequency scattering exists only for the
-/// study's wave frequencies (the scattering plan), so a force at another ω would fall back to
-/// the zero-speed diffraction model; interpolating the frequency domain's own values keeps the
-/// time domain on the same model.
+/// interpolates the database. The force is the configuration's (`sys`), η(P) the field point 0
+/// of `surface`, the system of surfaceConfiguration() (study_motions.h: the ship-alone field
+/// below P, as the frequency domain's parameter 2). At speed the encounter-frequency scattering
+/// exists only for the study's wave frequencies (the scattering plan), so a force at another ω
+/// would fall back to the zero-speed diffraction model; interpolating the frequency domain's own
+/// values keeps the time domain on the same model.
 class GridRao {
 public:
-    GridRao(const MotionSystem& sys, const StudySetup& setup, double speed, int heading)
+    GridRao(const MotionSystem& sys, const MotionSystem& surface, const StudySetup& setup,
+            double speed, int heading)
         : m_omegas(setup.study.omegas), m_heading(sys.hydro->headings[std::size_t(heading)]),
           m_g(setup.study.g), m_depth(setup.study.depth)
     {
         m_points = {Eigen::Vector2d::Zero(), setup.boatPosition.head<2>(),
                     setup.surfacePointBelowP.head<2>()};
-        const bool field = !sys.hydro->fieldPoints.empty();
+        const bool field = !surface.hydro->fieldPoints.empty();
         for (double w : m_omegas) {
-            const MotionSolution m = solveMotions(sys, speed, heading, w);
             Eigen::VectorXcd f = assembleMotions(sys, speed, heading, w).force;
-            const cd eta = field ? freeSurfaceElevation(sys, m, 0).total() : cd(0.0);
+            const cd eta =
+                field ? freeSurfaceElevation(surface, solveMotions(surface, speed, heading, w), 0)
+                            .total()
+                      : cd(0.0);
             Eigen::VectorXcd v(f.size() + 1);
             v << f, eta;
             m_values.push_back(removePhase(v, w, -1.0));
@@ -221,7 +256,8 @@ private:
 
 /// The time-domain input of a cell: bodies, couplings, radiation at speed, sea and excitation.
 struct CellModel {
-    MotionSystem system; ///< linearised for the cell's sea (roll damping)
+    MotionSystem system;  ///< linearised for the cell's sea (roll damping)
+    MotionSystem surface; ///< the system carrying η(P) (surfaceConfiguration), linearised too
     TimeDomainInput input;
     std::map<int, GridRao> raos; ///< per heading index of the sea's directions
     std::vector<std::string> warnings;
@@ -230,25 +266,23 @@ struct CellModel {
     {
         auto it = raos.find(heading);
         if (it == raos.end())
-            it = raos.emplace(heading, GridRao(system, setup, speed, heading)).first;
+            it = raos.emplace(heading, GridRao(system, surface, setup, speed, heading)).first;
         return it->second;
     }
 };
 
 /// Fills `cm` (whose system the excitation refers to: it must stay where it is).
-void buildCellModel(CellModel& cm, const StudyResults& r, const StudyMotionSystems& systems,
+void buildCellModel(CellModel& cm, const StudyResults& r, const ConfigurationSystems& systems,
                     const SimulationRequest& q, int ih, const SeaCondition& sea)
 {
     const Study& st = r.setup.study;
-    cm.system = q.configuration == Configuration::Interaction ? systems.pair : systems.ship;
+    cm.system = systemOf(systems, q.configuration);
+    cm.surface = systemOf(systems, surfaceConfiguration(q.configuration));
     MotionSystem& sys = cm.system;
     const HydroDatabase& db = *sys.hydro;
     const double u = sys.speedCorrections ? q.speed : 0.0;
-    const auto spectrum = [&](double w) { return sea.spectrum.density(w); };
-    for (int sweep = 0; sweep < (sys.bodies.size() > 1 ? 2 : 1); ++sweep) // as runStudy
-        for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
-            if (sys.bodies[std::size_t(b)].viscousDamping)
-                linearizeRollDamping(sys, b, q.speed, ih, st.omegas, spectrum);
+    linearizeForSea(sys, q.speed, ih, st, sea); // as runStudy (study_motions.h)
+    linearizeForSea(cm.surface, q.speed, ih, st, sea);
 
     TimeDomainInput& in = cm.input;
     const StudyVessel* vessels[2] = {&r.setup.ship, &r.setup.boat};
@@ -302,6 +336,7 @@ void buildCellModel(CellModel& cm, const StudyResults& r, const StudyMotionSyste
         for (const char* m : kModeLabels)
             labels.push_back(mb.name + " " + m);
     checkStaticStability(mass + rad.table.addedMassInfinity, stiff, labels, q.speed);
+    checkRestoringInEveryMode(stiff, labels);
 
     in.spectrum = sea.spectrum;
     in.sea.meanHeading = q.heading;
@@ -467,7 +502,8 @@ StudySimulation simulateStudyCell(const StudyResults& r, const SimulationRequest
 
     feedback.stage("time domain: building the model of the cell");
     std::vector<std::string> modelWarnings;
-    const StudyMotionSystems systems = studyMotionSystems(r, modelWarnings);
+    const ConfigurationSystems systems =
+        makeConfigurationSystems(r.setup, r.pair, r.shipAlone, r.boatAlone, modelWarnings);
     const SeaCondition sea = studySeaCondition(st);
     CellModel cm;
     buildCellModel(cm, r, systems, cell, s.headingIndex, sea);
@@ -477,6 +513,8 @@ StudySimulation simulateStudyCell(const StudyResults& r, const SimulationRequest
         s.result = simulate(cm.input, sub);
     }
     s.warnings.insert(s.warnings.end(), s.result.warnings.begin(), s.result.warnings.end());
+    const double dt = q.timeStep;
+    const int first = static_cast<int>(std::ceil(s.result.statisticsStart / dt - 1e-9));
     if (q.linear)
         s.transferDeviation =
             transferDeviation(cm, s.result.memory, cell, s.headingIndex, st.omegas);
@@ -499,8 +537,6 @@ StudySimulation simulateStudyCell(const StudyResults& r, const SimulationRequest
     geo.liftingPoint = r.setup.liftingPoint;
     s.parameters = larSeries(s.result, geo, surface);
 
-    const double dt = q.timeStep;
-    const int first = static_cast<int>(std::ceil(s.result.statisticsStart / dt - 1e-9));
     const int count = nT - first;
     for (const LarParameterInfo& info : larParameters()) {
         const int p = index(info.id);

@@ -1,11 +1,13 @@
 #pragma once
 // Time-domain simulation of one cell (speed, relative sea direction) of a study (issue 21,
-// phase 2: `davit-cli simulate`): the pair with interaction, or the two vessels alone (no
-// hydrodynamic interaction, the boat's alongside lines kept, as runStudy's "alone"), in an
-// irregular sea realised from the study's spectrum and spreading with a seed; the time series
-// of every mode, of the seven launch-and-recovery parameters, of each vessel's roll and of the
-// wave elevation; their statistics beside the frequency-domain statistics of the same cell and
-// configuration (StudyResults::statistics, the existing path).
+// phase 2: `davit-cli simulate`) in one of the three configurations of the frequency domain,
+// over the same motion systems (study_motions.h makeConfigurationSystems): the pair with
+// interaction, the two vessels alone (no hydrodynamic interaction, the boat held by its lines),
+// or alone with the boat free-floating (no lines), in an irregular sea realised from the study's
+// spectrum and spreading with a seed; the time series of every mode, of the seven
+// launch-and-recovery parameters, of each vessel's roll and of the wave elevation; their statistics
+// beside the frequency-domain statistics of the same cell and configuration
+// (StudyResults::statistics, the existing path).
 //
 // Model at speed U (study frame moving with the ship, conventions.md; forward_speed.h). The
 // frequency domain solves [−ω²M + Z(U, ω) + iω B_model + C(U)] ξ = F(U, ω₀, μ) at ω = ω_e. Its
@@ -32,9 +34,14 @@
 // encounter-frequency scattering is solved only for the study's wave frequencies (the
 // scattering plan), and a force at another ω₀ would fall back to the zero-speed diffraction
 // model (measured: the boat's roll 40 % off at 4 kn). The sea's band is the study's wave
-// frequencies. η(P), the surface below the crane tip, is the frequency domain's linear wave
-// field of the configuration (incident + diffracted + radiated by the linear motions),
-// interpolated the same way: exact in the linear limit, an approximation with nonlinear roll.
+// frequencies. η(P), the surface below the crane tip, is the frequency domain's parameter-2
+// surface: the ship-alone linear wave field below P (incident + diffracted + radiated by the
+// ship's linear motions alone, the boat not in the water; study_motions.h surfaceConfiguration),
+// in every configuration, interpolated the same way: exact in the linear limit, an
+// approximation with nonlinear roll. (The pair's own field point is the resonant gap surface,
+// not η(P).) A model with a mode without restoring (a null vector of C + C_U + couplings: a
+// free-floating boat without a helm) is refused with InputError: from rest it drifts, and the
+// fitted memory does not hold it (the frequency domain's steady state has no such drift).
 // A statically unstable model (an eigenvalue of (M + A∞)⁻¹(C + C_U) below zero, e.g. the Munk
 // moment at speed exceeding a yaw restraint) is refused with InputError before integrating.
 //
@@ -97,8 +104,8 @@ struct StudySimulation {
 
 /// Simulates the request's cell of a run's results (runStudy: the panel solutions, motion
 /// systems and frequency-domain statistics of the same study). Throws InputError (request,
-/// static instability, Δt beyond the stability bound), NumericalError (diverging states),
-/// CancelledError.
+/// static instability, a mode without restoring, Δt beyond the stability bound), NumericalError
+/// (diverging states), CancelledError.
 StudySimulation simulateStudyCell(const StudyResults& results, const SimulationRequest& request,
                                   Feedback& feedback);
 

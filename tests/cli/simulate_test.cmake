@@ -2,8 +2,8 @@
 #  - the files and the JSON keys of docs/cli.md ("simulate"), finite values;
 #  - the same seed gives the same timeseries.csv bytes, another seed other bytes;
 #  - bad input exits 1 with one line naming the value and the fix, and leaves no file in DIR
-#    (cell, duration, step, missing study, configuration, a statically unstable cell, a step
-#    beyond the Runge-Kutta bound).
+#    (cell, duration, step, missing study, configuration, a free-floating boat without
+#    restoring, a statically unstable cell, a step beyond the Runge-Kutta bound).
 # Called with -DCLI=<davit-cli> -DDATA=<tests/data/study/simulate> -DWORK=<scratch folder>.
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
@@ -129,7 +129,10 @@ refused(negative_duration "-5 s" ${study} --speed-kn 0 --heading-deg 135 --durat
 refused(dt "dt <= 5 s" ${study} --speed-kn 0 ${ok} --dt 50)
 refused(dt_zero "--dt" ${study} --speed-kn 0 ${ok} --dt 0)
 refused(missing_study "no_such.davit" ${DATA}/no_such.davit --speed-kn 0 ${ok})
-refused(configuration "alone or interaction" ${study} --speed-kn 0 ${ok} --configuration both)
+refused(configuration "alone|interaction|free_floating" ${study} --speed-kn 0 ${ok} --configuration both)
+# free_floating is a configuration (not "unknown"), but this boat has no helm: refused.
+refused(free_floating "no restoring in box boat on lines" ${study} --speed-kn 0 ${ok}
+        --configuration free_floating)
 refused(unstable "statically unstable" ${study} --speed-kn 2 --heading-deg 180 --duration 100
         --seed 1)
 # Within --dt <= T/20 but beyond the Runge-Kutta stability bound of the model (known only after

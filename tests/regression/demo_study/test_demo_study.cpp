@@ -1,7 +1,9 @@
 // The demo study end to end (issue 8: polar CSVs with every speed x heading cell, finite, in the
 // stated units; issue 9: a second run with the same cache solves no panel problem and gives
 // identical results; changing only the sea state solves no panel problem either; issue 16:
-// the interaction results at speed are physically plausible).
+// the interaction results at speed are physically plausible; issue 17: parameter 2 takes the
+// ship's surface below the tip in both configurations, flags, crane and operability reach
+// summary.json and the files).
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -11,7 +13,15 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "base/feedback.h"
+#include "ops/lar_statistics.h"
+#include "study/pipeline.h"
+#include "study/study.h"
+
+#include <algorithm>
 #include <cmath>
+#include <complex>
+#include <vector>
 
 namespace {
 
@@ -56,8 +66,8 @@ QMap<QPair<double, double>, double> readCsv(const QString& path, QString* unit =
             header = true;
             continue;
         }
-        const QStringList parts = line.split(QLatin1Char(','));
-        if (parts.size() == 3)
+        const QStringList parts = line.split(QLatin1Char(',')); // speed, heading, value, flags
+        if (parts.size() == 4)
             cells.insert({parts[0].toDouble(), parts[1].toDouble()}, parts[2].toDouble());
     }
     return cells;
@@ -116,6 +126,54 @@ private slots:
                 QVERIFY(QFile::exists(base + QStringLiteral(".png")));
                 QVERIFY(QFile::exists(base + QStringLiteral(".svg")));
             }
+        // Issue 17: the free-floating configuration, the operability maps of every
+        // configuration, and what summary.json says about them.
+        for (const QString& p : kParameters)
+            QVERIFY(QFile::exists(out + QStringLiteral("/polar/") + p +
+                                  QStringLiteral("_free_floating.csv")));
+        const QJsonArray operability = r.summary.value(QStringLiteral("operability")).toArray();
+        QCOMPARE(operability.size(), 3);
+        for (const auto& o : operability) {
+            const QJsonObject m = o.toObject();
+            QCOMPARE(m.value(QStringLiteral("statistic")).toString(),
+                     QStringLiteral("significant"));
+            const QString stem = QStringLiteral("/polar/operability_") +
+                                 m.value(QStringLiteral("configuration")).toString();
+            for (const char* ext : {".csv", ".png", ".svg"})
+                QVERIFY2(QFile::exists(out + stem + QLatin1String(ext)), qPrintable(stem));
+            const double f = m.value(QStringLiteral("operable_fraction")).toDouble(-1);
+            QVERIFY(f >= 0.0 && f <= 1.0);
+            QVERIFY(!m.value(QStringLiteral("governing_cells")).toObject().isEmpty());
+        }
+        const QJsonObject crane = r.summary.value(QStringLiteral("crane")).toObject();
+        QVERIFY(crane.value(QStringLiteral("over_the_lifting_point")).toBool());
+        QVERIFY(crane.value(QStringLiteral("warnings")).toArray().isEmpty());
+        QCOMPARE(r.summary.value(QStringLiteral("definitions"))
+                     .toObject()
+                     .value(QStringLiteral("cell_flags"))
+                     .toArray()
+                     .size(),
+                 8);
+        // The RHIB at 12 kn runs at Fn 0.65: its cells are flagged with the reason.
+        bool froude = false;
+        for (const auto& p : r.summary.value(QStringLiteral("parameters")).toArray()) {
+            const QJsonObject g = p.toObject();
+            if (g.value(QStringLiteral("parameter")).toString() != QStringLiteral("boat_roll") ||
+                g.value(QStringLiteral("configuration")).toString() !=
+                    QStringLiteral("interaction"))
+                continue;
+            for (const auto& c : g.value(QStringLiteral("flags"))
+                                     .toObject()
+                                     .value(QStringLiteral("cells"))
+                                     .toArray())
+                if (c.toObject().value(QStringLiteral("speed_kn")).toDouble() == 12.0 &&
+                    c.toObject()
+                        .value(QStringLiteral("reasons"))
+                        .toString()
+                        .contains(QStringLiteral("Froude number 0.6")))
+                    froude = true;
+        }
+        QVERIFY(froude);
         // Roll of a port-starboard symmetric ship alone in exact head seas is zero by symmetry.
         const auto roll = readCsv(out + QStringLiteral("/polar/ship_roll_alone.csv"));
         const auto rollBeam = roll.value({0.0, 90.0});
@@ -173,6 +231,83 @@ private slots:
                 at = 15.0 * h;
             }
         QVERIFY2(at > 90.0 && at < 270.0, qPrintable(QString::number(at)));
+    }
+    void parameterTwoIsTheShipSurface()
+    {
+        // Issue 17: η(P) is the ship-alone surface below the tip in both configurations, so
+        // parameter 2 alone and with interaction differ only by the ship's motion. Before, the
+        // surface in the resonant gap gave 3.3 m/s with interaction against 1.39 m/s alone.
+        // (1) On the transfer functions (kept stage 1 of an in-process run from the same
+        //     cache): H2(interaction) − H2(alone) = iω_e (s_z,i(P) − s_z,a(P)) at every cell,
+        //     with s_z(P) from parameter 1 (−ω_e² s_z), an identity to rounding (1e-9).
+        // (2) At 0 kn the ship's motion differs only by the hydrodynamic interaction with a
+        //     7 t boat beside a 3700 t ship: every cell within 1 % (the issue asks "within a
+        //     few per cent"). At speed the pair's cross-body speed terms make the ship's own
+        //     motion differ more in following seas (logged, docs/validation.md).
+        // (3) The response spectrum S |H|² of parameter 2 peaks inside the ω grid in every
+        //     cell (the gap resonance climbed to 16 (m/s)/m at the grid's top, 2.0 rad/s).
+        const QString polar = m_dir.filePath(QStringLiteral("run1/polar/"));
+        const QString p2 = QStringLiteral("crane_tip_vertical_velocity_rel_surface");
+        const auto a = readCsv(polar + p2 + QStringLiteral("_alone.csv"));
+        const auto i = readCsv(polar + p2 + QStringLiteral("_interaction.csv"));
+        QCOMPARE(a.size(), 13 * 24);
+        double worst = 0.0, worstAtRest = 0.0, largest = 0.0;
+        std::vector<double> all;
+        for (auto it = a.begin(); it != a.end(); ++it) {
+            const double x = it.value(), y = i.value(it.key());
+            const double rel = std::abs(y - x) / std::max(x, y);
+            all.push_back(rel);
+            worst = std::max(worst, rel);
+            largest = std::max({largest, x, y});
+            if (it.key().first == 0.0)
+                worstAtRest = std::max(worstAtRest, rel);
+        }
+        std::sort(all.begin(), all.end());
+        qInfo("parameter 2, interaction vs alone: largest %.3f m/s; relative difference at 0 kn "
+              "<= %.2f %%, median %.2f %%, largest %.1f %%",
+              largest, 100 * worstAtRest, 100 * all[all.size() / 2], 100 * worst);
+        QVERIFY2(worstAtRest < 0.01, qPrintable(QString::number(worstAtRest)));
+
+        davit::PipelineOptions o;
+        o.cachePath = cache().toStdString();
+        davit::Feedback fb;
+        const davit::StudyResults r = davit::runStudy(davit::readStudy(kDemo.toStdString()), o, fb);
+        QCOMPARE(r.solverCalls, 0);
+        const davit::LarTransferFunctions& tf = r.transfer;
+        const davit::SeaCondition sea = davit::studySeaCondition(r.setup.study);
+        const auto p = davit::LarParameter::CraneTipVerticalVelocityRelSurface;
+        const auto p1 = davit::LarParameter::CraneTipVerticalAcceleration;
+        const auto I = davit::Configuration::Interaction, A = davit::Configuration::Alone;
+        double topH = 0.0, identity = 0.0;
+        std::vector<double> truncated;
+        for (int s = 0; s < tf.nSpeeds(); ++s)
+            for (int h = 0; h < tf.nHeadings(); ++h) {
+                for (int w = 0; w < tf.nOmegas(); ++w) {
+                    const double we = tf.omegaE[tf.cell(s, h, w)];
+                    if (std::abs(we) < 1e-6)
+                        continue;
+                    const std::complex<double> ds =
+                        -(tf.at(I, p1, s, h, w) - tf.at(A, p1, s, h, w)) / (we * we);
+                    const std::complex<double> d = tf.at(I, p, s, h, w) - tf.at(A, p, s, h, w);
+                    identity = std::max(identity, std::abs(d - std::complex<double>(0.0, we) * ds) /
+                                                      (1.0 + std::abs(tf.at(A, p, s, h, w))));
+                }
+                for (const auto c : {A, I}) {
+                    const std::vector<double> S = davit::larResponseSpectrum(tf, sea, c, p, s, h);
+                    const auto peak = std::max_element(S.begin(), S.end()) - S.begin();
+                    QVERIFY2(peak + 1 < static_cast<long>(S.size()),
+                             qPrintable(QString("cell %1,%2 peaks at the top").arg(s).arg(h)));
+                    topH = std::max(topH, std::abs(tf.at(c, p, s, h, tf.nOmegas() - 1)));
+                    truncated.push_back(r.statistics.doubts[davit::index(c)][davit::index(p)]
+                                            .at(s, h)
+                                            .truncatedShare);
+                }
+            }
+        QVERIFY2(identity < 1e-9, qPrintable(QString::number(identity)));
+        std::sort(truncated.begin(), truncated.end());
+        qInfo("parameter 2: largest |H| at the grid's top %.2f (m/s)/m; estimated share of m0 "
+              "beyond 2.0 rad/s: median %.1f %%, largest %.1f %%",
+              topH, 100 * truncated[truncated.size() / 2], 100 * truncated.back());
     }
     void secondRunComesFromTheCache()
     {

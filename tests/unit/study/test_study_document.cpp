@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 using namespace davit;
 namespace fs = std::filesystem;
@@ -63,6 +64,12 @@ private slots:
         s.placement.side = BoatSide::Port;
         s.limits["boat_roll"] = 6.0;
         s.hydro.gapDamping = 0.05;
+        s.crane.port = false;
+        s.crane.pedestal = Eigen::Vector3d(-1.0, 5.8, 6.0);
+        s.crane.outreachMin = 2.0;
+        s.crane.outreachMax = 6.5;
+        s.crane.tipHeight = 8.5;
+        s.crane.pinnedTip = Eigen::Vector3d(-1.0, -9.0, 8.5);
         const fs::path out = tempDir() / "copy.davit";
         writeStudy(s, out);
         const Study t = readStudy(out);
@@ -70,6 +77,12 @@ private slots:
         QCOMPARE(t.placement.side, BoatSide::Port);
         QCOMPARE(t.limits.at("boat_roll"), 6.0);
         QCOMPARE(t.hydro.gapDamping, 0.05);
+        QVERIFY(t.crane.starboard && !t.crane.port);
+        QCOMPARE(*t.crane.pedestal, *s.crane.pedestal);
+        QCOMPARE(t.crane.outreachMin, 2.0);
+        QCOMPARE(t.crane.outreachMax, 6.5);
+        QCOMPARE(*t.crane.tipHeight, 8.5);
+        QCOMPARE(*t.crane.pinnedTip, *s.crane.pinnedTip);
         QCOMPARE(t.ship, s.ship); // relative path written, resolved again
         QCOMPARE(t.headings.size(), s.headings.size());
         for (std::size_t i = 0; i < s.headings.size(); ++i)
@@ -112,6 +125,18 @@ private slots:
             << "environment.depth_m";
         QTest::newRow("statistic")
             << QString::fromStdString(minimal(R"(,"statistic":"max")")) << "statistic";
+        QTest::newRow("crane sides empty")
+            << QString::fromStdString(minimal(R"(,"crane":{"sides":[]})")) << "crane.sides";
+        QTest::newRow("crane side aft")
+            << QString::fromStdString(minimal(R"(,"crane":{"sides":["aft"]})")) << "crane.sides";
+        QTest::newRow("crane outreach reversed")
+            << QString::fromStdString(minimal(R"(,"crane":{"outreach_m":[6,2]})"))
+            << "crane.outreach_m";
+        QTest::newRow("crane tip not a point")
+            << QString::fromStdString(minimal(R"(,"crane":{"tip_m":[1,2]})")) << "crane.tip_m";
+        QTest::newRow("crane pedestal NaN")
+            << QString::fromStdString(minimal(R"(,"crane":{"pedestal_m":[0,"x",1]})"))
+            << "crane.pedestal_m";
         // Issue 15, item 3: nothing is silently ignored or replaced by a default.
         QTest::newRow("typo gap")
             << QString::fromStdString(minimal(R"(,"placement":{"gap":20})"))
@@ -182,6 +207,38 @@ private slots:
             QVERIFY2(what.find("bad.davit") != std::string::npos, what.c_str());
         }
     }
+    void craneKeysRoundTripStrictly()
+    {
+        // The crane keys written by writeStudy read back exactly under the strict reader
+        // (issue 15 + 17), the open outreach [min, null] included; a typo is named.
+        Study s = readStudy(fs::path(DAVIT_RESOURCES) / "demo" / "demo.davit");
+        s.crane.starboard = false;
+        s.crane.pedestal = Eigen::Vector3d(1.0, 5.8, 6.0);
+        s.crane.outreachMin = 2.0;
+        s.crane.outreachMax = std::numeric_limits<double>::infinity();
+        s.crane.tipHeight = 8.5;
+        s.crane.pinnedTip = Eigen::Vector3d(0.5, 9.0, 8.5);
+        const fs::path out = tempDir() / "crane.davit";
+        writeStudy(s, out);
+        const Study t = readStudy(out);
+        QVERIFY(!t.crane.starboard && t.crane.port);
+        QVERIFY(t.crane.pedestal && *t.crane.pedestal == *s.crane.pedestal);
+        QCOMPARE(t.crane.outreachMin, 2.0);
+        QVERIFY(std::isinf(t.crane.outreachMax));
+        QVERIFY(t.crane.tipHeight && *t.crane.tipHeight == 8.5);
+        QVERIFY(t.crane.pinnedTip && *t.crane.pinnedTip == *s.crane.pinnedTip);
+        const fs::path typo = tempDir() / "crane_typo.davit";
+        writeText(typo, minimal(R"(,"crane":{"outreach":[2,6]})"));
+        try {
+            (void)readStudy(typo);
+            QFAIL("a typo in the crane keys was accepted");
+        } catch (const FileError& e) {
+            const std::string what = e.what();
+            QVERIFY2(what.find("crane.outreach") != std::string::npos &&
+                         what.find("outreach_m") != std::string::npos,
+                     what.c_str());
+        }
+    }
     void gapDampingReachesThePairOnly()
     {
         // The study's gap damping lid goes to the two-body problem; the single bodies have no
@@ -190,9 +247,9 @@ private slots:
         QCOMPARE(s.hydro.gapDamping, 0.0); // off by default
         s.hydro.gapDamping = 0.05;
         const StudySetup setup = prepareStudy(s);
-        QCOMPARE(setup.hydroOptions(true, true).gapDamping, 0.05);
-        QCOMPARE(setup.hydroOptions(true).gapDamping, 0.0);
-        QCOMPARE(setup.hydroOptions(false).gapDamping, 0.0);
+        QCOMPARE(setup.hydroOptions(HydroProblem::Pair).gapDamping, 0.05);
+        QCOMPARE(setup.hydroOptions(HydroProblem::ShipAlone).gapDamping, 0.0);
+        QCOMPARE(setup.hydroOptions(HydroProblem::BoatAlone).gapDamping, 0.0);
     }
     void depthReachesTheSolverAndTheKeys()
     {
@@ -208,8 +265,8 @@ private slots:
         const Study t = readStudy(out);
         QCOMPARE(t.depth, 25.0);
         const StudySetup setup = prepareStudy(t);
-        for (bool pair : {false, true})
-            QCOMPARE(setup.hydroOptions(true, pair).depth, 25.0);
+        for (const HydroProblem p : kHydroProblems)
+            QCOMPARE(setup.hydroOptions(p).depth, 25.0);
     }
     void missingFileIsAFileError()
     {

@@ -2,7 +2,10 @@
 // the linear limit: with --linear (linearised roll damping, linear restoring) the time-domain
 // RMS of every launch-and-recovery parameter and of both rolls must equal the frequency-domain
 // RMS of the same cell and configuration (the study's own statistics, StudyResults) within 3 %
-// (issue 21), for the interacting pair and for the vessels alone.
+// (issue 21), in each of the three configurations of the frequency domain (interaction, alone
+// with the boat on its lines, free-floating boat). Parameter 2's surface below the crane tip is
+// the frequency domain's in every configuration (the ship-alone field below P), checked as an
+// identity across the configurations.
 //
 // Study: tests/data/study/simulate/linear.davit (box ship 20 x 4 x 1.5 m with external surge,
 // sway and yaw springs; box boat 5 x 2 x 0.5 m on alongside lines; JONSWAP Hs 0.3 m, Tp 5 s;
@@ -27,6 +30,7 @@
 
 #include <QTest>
 
+#include <array>
 #include <cmath>
 
 using namespace davit;
@@ -59,7 +63,8 @@ class TestStudySimulation : public QObject {
     Q_OBJECT
 private:
     StudyResults m_results;
-    StudyResults m_atSpeed; ///< ship_autopilot.json, 0 and 4 kn
+    StudyResults m_atSpeed;       ///< ship_autopilot.json, 0 and 4 kn
+    StudyResults m_boatOnSprings; ///< the boat on external springs (a helm), no lines
 
     void linearLimit(const StudyResults& results, Configuration configuration, int is,
                      double duration)
@@ -125,6 +130,10 @@ private slots:
         fast.ship = std::string(DAVIT_TEST_DATA) + "/study/simulate/ship_autopilot.json";
         fast.speeds = {0.0, knotsToMs(4.0)};
         m_atSpeed = runStudy(fast, PipelineOptions{}, fb);
+        Study springs = readStudy(studyPath());
+        springs.boat = std::string(DAVIT_TEST_DATA) + "/study/omega_e_zero/boat_restrained.json";
+        springs.speeds = {0.0};
+        m_boatOnSprings = runStudy(springs, PipelineOptions{}, fb);
     }
 
     void linearLimitWithInteraction()
@@ -132,6 +141,32 @@ private slots:
         linearLimit(m_results, Configuration::Interaction, 0, 8000.0);
     }
     void linearLimitAlone() { linearLimit(m_results, Configuration::Alone, 0, 8000.0); }
+    /// No lines: the boat floats free, held by its own external springs (boat_restrained.json,
+    /// 60 s periods in surge, sway and yaw: a helm).
+    void linearLimitFreeFloating()
+    {
+        linearLimit(m_boatOnSprings, Configuration::FreeFloating, 0, 8000.0);
+    }
+    /// The boat of linear.davit without its lines has no restoring in surge, sway and yaw: from
+    /// rest it would drift (measured before the refusal: boat surge growing to 100 m in
+    /// 8000 s); refused, naming the modes.
+    void freeFloatingWithoutRestoringIsRefused()
+    {
+        SimulationRequest q;
+        q.heading = degToRad(135.0);
+        q.duration = 100.0;
+        q.configuration = Configuration::FreeFloating;
+        NullFeedback fb;
+        try {
+            simulateStudyCell(m_results, q, fb);
+            QFAIL("a boat without restoring was simulated");
+        } catch (const InputError& e) {
+            const std::string m = e.what();
+            qInfo("  %s", m.c_str());
+            QVERIFY(m.find("no restoring in box boat on lines") != std::string::npos);
+            QVERIFY(m.find("rank 9 of 12") != std::string::npos);
+        }
+    }
     /// The forward-speed model (memory K_U without K(0) = 0, B∞(U), C_U; the excitation at
     /// speed): 4 kn, μ = 135° (ω_e = ω + 0.71 k U). Longer records: the ship's roll is narrower
     /// band there (B_eff 0.24 rad/s).
@@ -154,6 +189,36 @@ private slots:
         QVERIFY(a.parameters == b.parameters);
         QVERIFY(a.result.position == b.result.position);
         QVERIFY((a.parameters - c.parameters).cwiseAbs().maxCoeff() > 0.0);
+    }
+
+    /// η(P) is the ship-alone surface below the tip in every configuration (study_motions.h
+    /// surfaceConfiguration, as the frequency domain's parameter 2), not the pair's gap surface.
+    void surfaceBelowTipIsTheShipAloneOneInEveryConfiguration()
+    {
+        SimulationRequest q;
+        q.heading = degToRad(135.0);
+        q.duration = 100.0;
+        q.timeStep = 0.1;
+        q.seed = 3;
+        q.linear = true;
+        NullFeedback fb;
+        std::array<Eigen::VectorXd, kConfigurationCount> eta;
+        for (Configuration c : kConfigurations) {
+            q.configuration = c;
+            eta[std::size_t(index(c))] =
+                simulateStudyCell(m_boatOnSprings, q, fb).surfaceBelowCraneTip;
+        }
+        const Eigen::VectorXd& alone = eta[std::size_t(index(Configuration::Alone))];
+        // Identity: interaction takes the alone system's field (the same doubles).
+        QVERIFY(eta[std::size_t(index(Configuration::Interaction))] == alone);
+        // Free-floating: the ship moves as alone (its rows carry no coupling in either system;
+        // without lines the two systems are the same) and the boat radiates nothing at the
+        // ship-alone field point: at most rounding (1e-9 of the largest value).
+        const double dev =
+            (eta[std::size_t(index(Configuration::FreeFloating))] - alone).cwiseAbs().maxCoeff();
+        qInfo("free-floating vs alone η(P): %.3g m of %.3g m", dev, alone.cwiseAbs().maxCoeff());
+        QVERIFY(dev <= 1e-9 * alone.cwiseAbs().maxCoeff());
+        QVERIFY(alone.cwiseAbs().maxCoeff() > 0.0);
     }
 
     void requestOutsideTheStudyIsRefused()
