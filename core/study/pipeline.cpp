@@ -390,18 +390,24 @@ LarInput larInput(const StudySetup& setup, const CellMotions& pair, const CellMo
     const auto eta = [probes](const CellMotions& m) -> const std::vector<Complex>& {
         return probes ? m.probeElevation : m.elevation;
     };
+    const auto of = [&](Configuration c) -> const CellMotions& {
+        return c == Configuration::Interaction ? pair : c == Configuration::Alone ? alone : free;
+    };
+    const auto& etaInter = eta(of(surfaceConfiguration(Configuration::Interaction)));
+    const auto& etaLines = eta(of(surfaceConfiguration(Configuration::Alone)));
+    const auto& etaFloating = eta(of(surfaceConfiguration(Configuration::FreeFloating)));
     for (LarMotionSet* m : {&inter, &lines, &floating})
         m->flags.assign(in.nCells(), 0);
     for (std::size_t c = 0; c < in.nCells(); ++c) {
         inter.ship[c] = block(xi(pair)[c], 0);
         inter.boat[c] = block(xi(pair)[c], 1);
-        inter.surfaceElevationAtP[c] = eta(alone)[c];
+        inter.surfaceElevationAtP[c] = etaInter[c];
         lines.ship[c] = block(xi(alone)[c], 0);
         lines.boat[c] = block(xi(alone)[c], 1);
-        lines.surfaceElevationAtP[c] = eta(alone)[c];
+        lines.surfaceElevationAtP[c] = etaLines[c];
         floating.ship[c] = block(xi(free)[c], 0);
         floating.boat[c] = block(xi(free)[c], 1);
-        floating.surfaceElevationAtP[c] = eta(free)[c];
+        floating.surfaceElevationAtP[c] = etaFloating[c];
         if (probes)
             continue;
         inter.flags[c] = pair.flags[c];

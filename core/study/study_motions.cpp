@@ -56,6 +56,31 @@ ConfigurationSystems makeConfigurationSystems(const StudySetup& s, const HydroDa
     return sys;
 }
 
+const MotionSystem& systemOf(const ConfigurationSystems& systems, Configuration configuration)
+{
+    switch (configuration) {
+    case Configuration::Interaction: return systems.pair;
+    case Configuration::Alone: return systems.alone;
+    case Configuration::FreeFloating: break;
+    }
+    return systems.free;
+}
+
+Configuration surfaceConfiguration(Configuration configuration)
+{
+    return configuration == Configuration::Interaction ? Configuration::Alone : configuration;
+}
+
+void linearizeForSea(MotionSystem& sys, double speed, int heading, const Study& study,
+                     const SeaCondition& sea)
+{
+    const auto spectrum = [&](double w) { return sea.spectrum.density(w); };
+    for (int sweep = 0; sweep < (sys.bodies.size() > 1 ? 2 : 1); ++sweep)
+        for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
+            if (sys.bodies[static_cast<std::size_t>(b)].viscousDamping)
+                linearizeRollDamping(sys, b, speed, heading, study.omegas, spectrum);
+}
+
 std::uint8_t motionFlags(const MotionSolution& m, double speed)
 {
     std::uint8_t f = 0;
@@ -89,7 +114,6 @@ CellMotions solveCells(const MotionSystem& base, const Study& study, const SeaCo
     out.probeXi.resize(static_cast<std::size_t>(ns * nh * np));
     out.probeElevation.assign(out.probeXi.size(), std::complex<double>(0.0, 0.0));
     const bool hasField = !base.hydro->fieldPoints.empty();
-    const auto spectrum = [&](double w) { return sea.spectrum.density(w); };
     int done = 0;
     std::atomic<bool> stop{false}; // cancelled, or a cell failed: the other threads skip
     // No exception may leave the parallel region (std::terminate): the first one is kept, with
@@ -120,11 +144,7 @@ CellMotions solveCells(const MotionSystem& base, const Study& study, const SeaCo
             double omega = 0.0;
             try {
                 MotionSystem sys = base;
-                // Two sweeps so that coupled bodies see each other's linearised damping.
-                for (int sweep = 0; sweep < (sys.bodies.size() > 1 ? 2 : 1); ++sweep)
-                    for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
-                        if (sys.bodies[static_cast<std::size_t>(b)].viscousDamping)
-                            linearizeRollDamping(sys, b, speed, ih, study.omegas, spectrum);
+                linearizeForSea(sys, speed, ih, study, sea);
                 for (int iw = 0; iw < nw; ++iw) {
                     const std::size_t c = (static_cast<std::size_t>(is) * nh + ih) * nw + iw;
                     omega = study.omegas[static_cast<std::size_t>(iw)];

@@ -42,6 +42,21 @@ ConfigurationSystems makeConfigurationSystems(const StudySetup& setup, const Hyd
                                               const HydroDatabase& boatAlone,
                                               std::vector<std::string>& warnings);
 
+/// The system of a configuration (ops/lar_parameters.h Configuration).
+const MotionSystem& systemOf(const ConfigurationSystems& systems, Configuration configuration);
+
+/// The configuration whose solution carries parameter 2's η(P) for `configuration`: its field
+/// point 0 is the ship-alone point below P (conventions.md: the boat is not in the water).
+/// Alone for Interaction (the pair's field point is the gap surface), else the configuration.
+Configuration surfaceConfiguration(Configuration configuration);
+
+/// Linearises the amplitude-dependent roll damping of every body of `system` for the sea at one
+/// speed (m/s) and heading index (linearizeRollDamping over the study's wave frequencies, two
+/// sweeps for two bodies so that each sees the other's linearised damping): what solveCells
+/// does for each (speed, heading) before solving its frequencies.
+void linearizeForSea(MotionSystem& system, double speed, int heading, const Study& study,
+                     const SeaCondition& sea);
+
 /// Motions of every cell of one system: per speed and heading the amplitude-dependent roll
 /// damping of each body is linearised for the sea (long-crested spectrum of the mean
 /// direction), then the equations are solved at every wave frequency.
