@@ -8,8 +8,10 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace davit {
 
@@ -40,6 +42,54 @@ namespace {
 IncidentWave scatteringWave(double mu, double omega, double omegaE)
 {
     return omegaE >= 0.0 ? IncidentWave{mu, omega} : IncidentWave{oppositeDirection(mu), omega};
+}
+
+/// True when the database holds encounter-frequency scattering sets (it was built with a
+/// scattering plan).
+bool holdsScattering(const HydroDatabase& db)
+{
+    if (db.scatteringZero.nWaves() > 0)
+        return true;
+    return std::any_of(db.frequencies.begin(), db.frequencies.end(),
+                       [](const HydroFrequencyResult& f) { return f.scattering.nWaves() > 0; });
+}
+
+/// The error for a wave outside the database's scattering plan: names the cell and the wave
+/// frequencies the database holds for that direction.
+[[noreturn]] void throwOutsidePlan(const HydroDatabase& db, double mu, const IncidentWave& wave,
+                                   double speed, double omegaE)
+{
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    auto scan = [&](const ScatteringSet& set) {
+        for (const IncidentWave& w : set.waves)
+            if (std::abs(std::remainder(w.direction - wave.direction, 2.0 * kPi)) < 1e-6) {
+                lo = std::min(lo, w.omega);
+                hi = std::max(hi, w.omega);
+            }
+    };
+    scan(db.scatteringZero);
+    for (const HydroFrequencyResult& f : db.frequencies)
+        scan(f.scattering);
+    char value[240], held[240];
+    std::snprintf(value, sizeof value,
+                  "wave frequency ω = %.6g rad/s, μ = %.6g° at %.4g kn (ω_e = %.4g rad/s: "
+                  "scattering of the wave μ = %.6g°)",
+                  wave.omega, radToDeg(mu), msToKnots(speed), omegaE, radToDeg(wave.direction));
+    if (hi >= lo)
+        std::snprintf(held, sizeof held,
+                      "the database's scattering plan: waves of μ = %.6g° with ω in %.4g-%.4g "
+                      "rad/s at the rows bracketing their encounter frequencies",
+                      radToDeg(wave.direction), lo, hi);
+    else
+        std::snprintf(held, sizeof held,
+                      "the database's scattering plan holds no wave of μ = %.6g°",
+                      radToDeg(wave.direction));
+    throw InputError("the wave is outside the hydrodynamic database's encounter-frequency "
+                     "scattering plan (the zero-speed diffraction at ω would serve silently)",
+                     value, held,
+                     "solve at a wave frequency, heading and speed of the study (or command) "
+                     "the database was built for, or rebuild it with this one in its ranges "
+                     "(davit-cli db build, run)");
 }
 
 } // namespace
@@ -82,6 +132,8 @@ MotionEquations assembleMotions(const MotionSystem& sys, double speed, int headi
     } else if (speed == 0.0) {
         diffraction = exc.diffraction;
     } else {
+        if (!sys.allowWaveFrequencyDiffraction && holdsScattering(db))
+            throwOutsidePlan(db, mu, scatteringWave(mu, omega, eq.omegaE), speed, eq.omegaE);
         diffraction = waveFrequencyDiffraction(exc.diffraction, omega, eq.omegaE, u, db.rho);
     }
     eq.force = exc.froudeKrylov + diffraction;

@@ -9,8 +9,10 @@
 // between bodies (lines, fenders); Z the radiation impedance at speed and F = F_FK(ω) + F_D,
 // both of forward_speed.h: A, B at ω_e, Froude–Krylov at the wave frequency ω, diffraction from
 // the encounter-frequency scattering of the true incident wave when the database holds it
-// (ScatteringSet; otherwise the zero-speed diffraction at ω under the same pressure operator,
-// flagged by encounterScattering = false). coefficients.h documents the interpolation.
+// (ScatteringSet; a wave outside the database's scattering plan is an error unless
+// MotionSystem::allowWaveFrequencyDiffraction; a database without scattering sets takes the
+// zero-speed diffraction at ω under the same pressure operator, flagged by
+// encounterScattering = false). coefficients.h documents the interpolation.
 // N = 1 is a vessel alone, N = 2 the coupled 12-DOF pair.
 // Following seas with ω_e < 0: the motion Re{ξ e^{iω_e t}} = Re{ξ̄ e^{i|ω_e| t}}, so the
 // system is solved at |ω_e| for F̄ and ξ = conj(ξ'); velocities are iω_e ξ with the signed ω_e.
@@ -71,6 +73,15 @@ struct MotionSystem {
     Eigen::MatrixXd couplingStiffness; ///< 6N x 6N, empty = none
     Eigen::MatrixXd couplingDamping;   ///< 6N x 6N, empty = none
     bool speedCorrections = true;      ///< STF terms (false: only ω -> ω_e)
+    /// At speed, a wave whose encounter-frequency scattering is missing from a database that
+    /// holds scattering sets (the wave lies outside the database's scattering plan: another
+    /// wave frequency, heading or a higher speed than it was built for) makes assembleMotions
+    /// throw InputError naming the wave and what the database holds. true: fall back to the
+    /// zero-speed diffraction at ω under the same operator instead, flagged by
+    /// encounterScattering = false (the tail probes of the truncation estimate, which lie above
+    /// every study's plan). A database without any scattering set (imported, zero-speed only)
+    /// always falls back, flagged the same way.
+    bool allowWaveFrequencyDiffraction = false;
 
     int nModes() const { return 6 * static_cast<int>(bodies.size()); }
     /// Throws InputError when bodies and database do not match or matrices have wrong sizes.
@@ -107,6 +118,8 @@ struct MotionEquations {
     bool belowGrid = false;
     bool encounterScattering = false;
 };
+/// Throws InputError at speed for a wave outside the database's scattering plan (see
+/// MotionSystem::allowWaveFrequencyDiffraction).
 MotionEquations assembleMotions(const MotionSystem& system, double speed, int heading,
                                 double omega);
 

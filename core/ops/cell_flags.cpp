@@ -113,6 +113,8 @@ const std::array<CellFlagInfo, kCellFlagCount>& cellFlagInfos()
         {CellFlag::LargeRoll, "large_roll", "roll amplitude beyond the linear range of the vessel"},
         {CellFlag::TruncatedSpectrum, "truncated_spectrum",
          "response spectrum truncated at the top of the frequency grid"},
+        {CellFlag::StaticallyUnstable, "statically_unstable",
+         "vessel statically (directionally) unstable at this speed: Munk moment beyond restoring"},
     }};
     return infos;
 }
@@ -260,6 +262,10 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                       in.boatFroude.size() == tf.speeds.size(),
                   "Froude numbers are needed per speed", std::to_string(in.shipFroude.size()),
                   std::to_string(ns), "one per speed and vessel");
+    for (const auto& u : in.instability)
+        DAVIT_REQUIRE(u.empty() || u.size() == tf.speeds.size(),
+                      "static instabilities are needed per speed (or none)",
+                      std::to_string(u.size()), std::to_string(ns), "one per speed");
     const SpectralQuadrature quad(tf.omegas, sea.spectrum);
     const std::vector<double>& qs = quad.weights();
     const std::vector<std::vector<int>> map = spreadingHeadingMap(tf.headings, sea.spreading);
@@ -324,6 +330,12 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                     };
                     roll(ship, shipRoll, in.shipRollLimit);
                     roll(boat, boatRoll, in.boatRollLimit);
+                    const auto& unstable = in.instability[static_cast<std::size_t>(c)];
+                    if (static_cast<std::size_t>(s) < unstable.size()) {
+                        const SpeedInstability& u = unstable[static_cast<std::size_t>(s)];
+                        if (((u.reaches & 1u) && ship) || ((u.reaches & 2u) && boat))
+                            d.staticEigenvalue = u.eigenvalue;
+                    }
                     auto set = [&](CellFlag f, bool on) {
                         if (on)
                             d.flags |= bit(f);
@@ -337,6 +349,7 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                     set(CellFlag::FroudeAboveRange, d.froude > kMaxValidFroudeNumber);
                     set(CellFlag::LargeRoll, d.rollAmplitude > d.rollLimit);
                     set(CellFlag::TruncatedSpectrum, d.truncatedShare > kShareThreshold);
+                    set(CellFlag::StaticallyUnstable, d.staticEigenvalue < 0.0);
                 }
         }
     return out;
@@ -410,6 +423,14 @@ std::vector<std::string> cellDoubtReasons(const CellDoubt& d)
     if (d.has(CellFlag::TruncatedSpectrum))
         r.push_back("about " + percent(d.truncatedShare) +
                     " of m0 beyond the top of the frequency grid: extend omega_rad_s");
+    if (d.has(CellFlag::StaticallyUnstable)) {
+        std::snprintf(buf, sizeof buf,
+                      "statically unstable at this speed (stiffness eigenvalue %.3g 1/s²: the "
+                      "speed terms' Munk moment exceeds the restoring); the time domain refuses "
+                      "it",
+                      d.staticEigenvalue);
+        r.push_back(buf);
+    }
     return r;
 }
 

@@ -42,7 +42,15 @@
 //                            the growth of a velocity with |ω_e| ∝ ω² in head seas) times S(ω)
 //                            (Simpson's rule in ln ω, 400 intervals; beyond 6 ω_N an ω⁻⁵
 //                            spectrum tail holds < 0.1 % of its energy above ω_N). Without probes
-//                            the trend of the grid's last three frequencies is used from ω_N.
+//                            the trend of the grid's last three frequencies is used from ω_N;
+//   statically_unstable      the configuration's equations of motion are statically unstable at
+//                            the cell's speed (motion/static_stability.h: a real negative
+//                            eigenvalue of (M + A(0))⁻¹ C(U), C(U) with the radiation's Munk
+//                            moments and the lift stiffness; e.g. the ship's Munk yaw moment
+//                            beyond its autopilot spring) and the instability reaches a vessel
+//                            the parameter depends on (CellFlagInputs::instability): the
+//                            frequency-domain response is the steady state of a vessel that
+//                            would diverge from it; the time domain refuses such a cell.
 // Which vessels a parameter depends on: crane tip (1, 2) and ship roll the ship; boat
 // acceleration and roll the boat; the relative motions (4-7) both.
 
@@ -83,8 +91,9 @@ enum class CellFlag : std::uint16_t {
     FroudeAboveRange = 1 << 5,
     LargeRoll = 1 << 6,
     TruncatedSpectrum = 1 << 7,
+    StaticallyUnstable = 1 << 8,
 };
-inline constexpr int kCellFlagCount = 8;
+inline constexpr int kCellFlagCount = 9;
 
 inline constexpr double kShareThreshold = 0.05;
 inline constexpr double kGapDominance = 0.5;
@@ -98,11 +107,22 @@ struct CellFlagInfo {
 /// All flags in bit order.
 const std::array<CellFlagInfo, kCellFlagCount>& cellFlagInfos();
 
+/// A static instability of one configuration at one speed (motion/static_stability.h).
+struct SpeedInstability {
+    /// Whose motions it reaches: bit 0 the ship's, bit 1 the boat's (0: stable). In a coupled
+    /// configuration an unstable vessel drags the one tied to it (study_motions.h).
+    std::uint8_t reaches = 0;
+    double eigenvalue = 0.0; ///< the negative eigenvalue, 1/s² (0 when stable)
+};
+
 /// Per-vessel inputs of the flags.
 struct CellFlagInputs {
     std::vector<double> shipFroude, boatFroude;                     ///< per speed of the grid
     double shipRollLimit = std::numeric_limits<double>::infinity(); ///< rad, amplitude
     double boatRollLimit = std::numeric_limits<double>::infinity(); ///< rad, amplitude
+    /// Per configuration (Configuration order) and speed of the grid; an empty vector: stable
+    /// (not checked).
+    std::array<std::vector<SpeedInstability>, kConfigurationCount> instability;
 };
 
 /// One polar cell: its flags and the numbers behind them.
@@ -115,6 +135,7 @@ struct CellDoubt {
     /// rad: the 2σ roll amplitude of the parameter's vessel nearest (or beyond) its limit
     double rollAmplitude = 0.0;
     double rollLimit = std::numeric_limits<double>::infinity(); ///< rad, that vessel's limit
+    double staticEigenvalue = 0.0; ///< 1/s², < 0 when statically unstable (else 0)
     bool has(CellFlag f) const { return (flags & static_cast<std::uint16_t>(f)) != 0; }
 };
 

@@ -20,7 +20,8 @@ constexpr std::uint16_t kRunVersion = 3; // 3: K = 0 scattering set
 constexpr std::string_view kMotionMagic = "DMC1";
 constexpr std::uint16_t kMotionVersion = 2; // 2: MotionFlag bits per cell (v1: none)
 constexpr std::string_view kStatisticsMagic = "DLS1";
-constexpr std::uint16_t kStatisticsVersion = 2; // 2: cell doubts (flags and their numbers)
+constexpr std::uint16_t kStatisticsVersion = 3; // 2: cell doubts (flags and their numbers);
+                                                // 3: their static eigenvalue
 constexpr std::string_view kPolarMagic = "DPG1";
 constexpr std::uint16_t kPolarVersion = 2; // 2: cell flags and notes
 constexpr std::string_view kPolarSetMagic = "DPS1";
@@ -612,13 +613,15 @@ MotionCells decodeMotionCells(const Bytes& bytes, const std::string& what)
 // ---- statistics -----------------------------------------------------------------------------
 
 namespace {
-/// The numbers of a CellDoubt, in a fixed order (flags first, as a double: exact below 2^53).
-constexpr int kDoubtFields = 10;
+/// The numbers of a CellDoubt, in a fixed order (flags first, as a double: exact below 2^53);
+/// statistics version 2 had the first 10 (without the static eigenvalue).
+constexpr int kDoubtFields = 11;
 std::array<double*, kDoubtFields - 1> doubtNumbers(CellDoubt& d)
 {
-    return {&d.shareAboveGrid, &d.shareBelowGrid, &d.shareWaveFrequencyDiffraction,
-            &d.shareRestraint, &d.shareGapBand,   &d.truncatedShare,
-            &d.froude,         &d.rollAmplitude,  &d.rollLimit};
+    return {&d.shareAboveGrid,  &d.shareBelowGrid, &d.shareWaveFrequencyDiffraction,
+            &d.shareRestraint,  &d.shareGapBand,   &d.truncatedShare,
+            &d.froude,          &d.rollAmplitude,  &d.rollLimit,
+            &d.staticEigenvalue};
 }
 
 /// A doubt grid as its shape and a kDoubtFields x nCells matrix (no cells: an empty grid).
@@ -638,7 +641,8 @@ void writeDoubts(ByteWriter& w, const CellDoubtGrid& g)
     w.matrix(m);
 }
 
-CellDoubtGrid readDoubts(ByteReader& r, Eigen::Index ns, Eigen::Index nh, const std::string& what)
+CellDoubtGrid readDoubts(ByteReader& r, Eigen::Index ns, Eigen::Index nh, const std::string& what,
+                         int fields)
 {
     CellDoubtGrid g;
     g.nSpeeds = static_cast<int>(r.u32());
@@ -650,7 +654,7 @@ CellDoubtGrid readDoubts(ByteReader& r, Eigen::Index ns, Eigen::Index nh, const 
         damaged(what, "cell flags of another grid",
                 std::to_string(g.nSpeeds) + " x " + std::to_string(g.nHeadings),
                 std::to_string(ns) + " x " + std::to_string(nh));
-    requireShape(m, kDoubtFields, ns * nh, "the cell flags", what);
+    requireShape(m, fields, ns * nh, "the cell flags", what);
     g.cells.resize(static_cast<std::size_t>(ns * nh));
     for (Eigen::Index c = 0; c < m.cols(); ++c) {
         CellDoubt& d = g.cells[static_cast<std::size_t>(c)];
@@ -660,7 +664,8 @@ CellDoubtGrid readDoubts(ByteReader& r, Eigen::Index ns, Eigen::Index nh, const 
         d.flags = static_cast<std::uint16_t>(f);
         int row = 1;
         for (double* v : doubtNumbers(d))
-            *v = m(row++, c);
+            if (row < fields)
+                *v = m(row++, c);
     }
     return g;
 }
@@ -714,7 +719,7 @@ LarStatistics decodeLarStatistics(const Bytes& bytes, const std::string& what)
             requireShape(tz, ns, nh, "a Tz matrix", what);
             if (version >= 2)
                 s.doubts[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)] =
-                    readDoubts(r, ns, nh, what);
+                    readDoubts(r, ns, nh, what, version >= 3 ? kDoubtFields : 10);
         }
     r.expectEnd();
     return s;

@@ -239,6 +239,9 @@ std::string larStatisticsKey(const std::array<std::string, 3>& motionKeys, const
     h.add(sea.spreadingS);
     h.field("froude").add(flags.shipFroude).add(flags.boatFroude);
     h.field("roll_limits").add(flags.shipRollLimit).add(flags.boatRollLimit);
+    for (const auto& row : flags.instability) // follows from the motion keys; explicit anyway
+        for (const SpeedInstability& u : row)
+            h.field("static").add(static_cast<int>(u.reaches)).add(u.eigenvalue);
     return h.hex();
 }
 
@@ -430,6 +433,7 @@ void motionsAndStatistics(StudyResults& r, store::Cache* cache, Feedback& feedba
     feedback.stage("motions");
     const ConfigurationSystems sys =
         makeConfigurationSystems(r.setup, r.pair, r.shipAlone, r.boatAlone, r.warnings);
+    r.flagInputs.instability = staticInstabilities(sys, st.speeds, r.warnings);
     const std::string aloneKey = r.provenance[1].key + r.provenance[2].key;
     const std::vector<const StudyVessel*> vessels = {&r.setup.ship, &r.setup.boat};
     const std::array<std::string, 3> motionKeys = {

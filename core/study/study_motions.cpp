@@ -3,9 +3,11 @@
 #include "base/error.h"
 #include "base/units.h"
 #include "motion/alongside.h"
+#include "motion/static_stability.h"
 #include "motion/vessel_model.h"
 #include "ops/cell_flags.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <exception>
@@ -81,6 +83,70 @@ void linearizeForSea(MotionSystem& sys, double speed, int heading, const Study& 
                 linearizeRollDamping(sys, b, speed, heading, study.omegas, spectrum);
 }
 
+std::array<std::vector<SpeedInstability>, kConfigurationCount>
+staticInstabilities(const ConfigurationSystems& systems, const std::vector<double>& speeds,
+                    std::vector<std::string>& warnings)
+{
+    static const char* const modes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    std::array<std::vector<SpeedInstability>, kConfigurationCount> out;
+    for (Configuration c : kConfigurations) {
+        const MotionSystem& sys = systemOf(systems, c);
+        auto& row = out[static_cast<std::size_t>(c)];
+        row.assign(speeds.size(), SpeedInstability{});
+        struct Found {
+            int body = -1, mode = -1;
+            double first = 0.0, last = 0.0, worst = 0.0;
+        };
+        std::vector<Found> found; // one per (body, mode)
+        for (std::size_t is = 0; is < speeds.size(); ++is) {
+            const StaticMatrices m = staticMatrices(sys, speeds[is]);
+            // Interaction: one coupled system. Otherwise each 6 x 6 block alone (alone: the ship
+            // block is the ship alone, the boat block the boat held relative to a fixed ship).
+            std::vector<std::pair<int, StaticDivergence>> checks; // (first mode index, result)
+            if (c == Configuration::Interaction)
+                checks.emplace_back(0, staticDivergence(m.mass, m.stiffness));
+            else
+                for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
+                    checks.emplace_back(6 * b,
+                                        staticDivergence(m.mass.block<6, 6>(6 * b, 6 * b),
+                                                         m.stiffness.block<6, 6>(6 * b, 6 * b)));
+            for (const auto& [offset, st] : checks) {
+                if (st.stable)
+                    continue;
+                const int body = offset / 6 + st.body;
+                SpeedInstability& u = row[is];
+                u.reaches |= c == Configuration::Interaction ? 3u
+                             : body == 0                     ? (c == Configuration::Alone ? 3u : 1u)
+                                                             : 2u;
+                u.eigenvalue = std::min(u.eigenvalue, st.eigenvalue);
+                auto it = std::find_if(found.begin(), found.end(), [&](const Found& f) {
+                    return f.body == body && f.mode == st.mode;
+                });
+                if (it == found.end()) {
+                    found.push_back({body, st.mode, speeds[is], speeds[is], st.eigenvalue});
+                } else {
+                    it->last = speeds[is];
+                    it->worst = std::min(it->worst, st.eigenvalue);
+                }
+            }
+        }
+        for (const Found& f : found) {
+            char buf[480];
+            std::snprintf(buf, sizeof buf,
+                          "%s: '%s' is statically unstable in %s at %.4g-%.4g kn (stiffness "
+                          "eigenvalue down to %.3g 1/s²: the speed terms' Munk moment exceeds "
+                          "its restoring, e.g. the autopilot's external_stiffness); those cells "
+                          "are flagged statically_unstable (the frequency domain gives the "
+                          "steady state of a vessel that would diverge; the time domain refuses "
+                          "them)",
+                          toString(c), sys.bodies[static_cast<std::size_t>(f.body)].name.c_str(),
+                          modes[f.mode], msToKnots(f.first), msToKnots(f.last), f.worst);
+            warnings.emplace_back(buf);
+        }
+    }
+    return out;
+}
+
 std::uint8_t motionFlags(const MotionSolution& m, double speed)
 {
     std::uint8_t f = 0;
@@ -154,6 +220,10 @@ CellMotions solveCells(const MotionSystem& base, const Study& study, const SeaCo
                     if (hasField)
                         out.elevation[c] = freeSurfaceElevation(sys, m, 0).total();
                 }
+                // The probes lie above the wave frequencies of any scattering plan; they only
+                // estimate the truncated tail (ops/cell_flags.h), so the zero-speed diffraction
+                // at ω under the speed operator serves there (motion_system.h).
+                sys.allowWaveFrequencyDiffraction = true;
                 for (int k = 0; k < np; ++k) {
                     const std::size_t c = (static_cast<std::size_t>(is) * nh + ih) * np + k;
                     omega = out.probeOmegas[static_cast<std::size_t>(k)];

@@ -17,11 +17,13 @@
 #include "base/feedback.h"
 #include "hydro/hydro_result.h"
 #include "motion/motion_system.h"
+#include "ops/cell_flags.h"
 #include "ops/lar_statistics.h"
 #include "study/setup.h"
 
 #include <Eigen/Core>
 
+#include <array>
 #include <complex>
 #include <cstdint>
 #include <memory>
@@ -81,6 +83,18 @@ struct CellMotions {
 CellMotions solveCells(const MotionSystem& system, const Study& study, const SeaCondition& sea,
                        Feedback& feedback, double progressFrom, double progressTo,
                        bool singularIsNaN = false);
+
+/// Static stability of every configuration at every speed of the study (motion/
+/// static_stability.h: the frequency domain's ω_e -> 0 stiffness with the Munk moments, lift
+/// and lines), as the cell flags' input CellFlagInputs::instability (Configuration order, per
+/// speed). Whose motions an instability reaches: interaction — both vessels (one coupled
+/// system); alone — an unstable ship both (the boat's lines hold it relative to the ship), an
+/// unstable boat the boat; free_floating — the unstable vessel only (each 6 x 6 block is
+/// checked on its own, so both can be). One warning per configuration and vessel names the
+/// mode and the speeds (appended to `warnings`).
+std::array<std::vector<SpeedInstability>, kConfigurationCount>
+staticInstabilities(const ConfigurationSystems& systems, const std::vector<double>& speeds,
+                    std::vector<std::string>& warnings);
 
 /// The MotionFlag bits of one solution at speed U (m/s): Extrapolated, BelowGrid,
 /// WaveFrequencyDiffraction, and RestraintGoverned / RestraintGovernedBoat from the solution's

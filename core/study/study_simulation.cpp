@@ -7,11 +7,11 @@
 #include "mesh/stability.h"
 #include "motion/coefficients.h"
 #include "motion/forward_speed.h"
+#include "motion/static_stability.h"
 #include "motion/vessel_model.h"
 #include "study/results_io.h"
 #include "study/study_motions.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
@@ -135,33 +135,23 @@ SpeedRadiation speedRadiation(const HydroDatabase& db, double u)
     return s;
 }
 
-/// Refuses a statically unstable model: a negative eigenvalue of (M + A∞)⁻¹ C.
+/// Refuses a statically unstable model: a negative eigenvalue of (M + A∞)⁻¹ C
+/// (motion/static_stability.h, the check the frequency domain flags its cells with).
 void checkStaticStability(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& stiffness,
                           const std::vector<std::string>& modeLabels, double speed)
 {
-    Eigen::EigenSolver<Eigen::MatrixXd> es(mass.partialPivLu().solve(stiffness), true);
-    double scale = 0.0;
-    for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k)
-        scale = std::max(scale, std::abs(es.eigenvalues()(k)));
-    for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) {
-        const cd l = es.eigenvalues()(k);
-        if (!(l.real() < -1e-9 * scale) || std::abs(l.imag()) > 1e-9 * scale)
-            continue;
-        // The mode that holds most of the kinetic energy of the eigenvector (rad and m mixed).
-        Eigen::Index m = 0;
-        (es.eigenvectors().col(k).cwiseAbs2().cwiseProduct(mass.diagonal().cast<cd>()))
-            .real()
-            .maxCoeff(&m);
-        throw InputError("at " + num(msToKnots(speed)) +
-                             " kn the time-domain model is statically "
-                             "unstable in " +
-                             modeLabels[std::size_t(m)] +
-                             " (the speed terms of the radiation, e.g. the Munk moment −U² A22(0) "
-                             "in yaw, exceed the restoring)",
-                         "stiffness eigenvalue " + num(l.real()) + " 1/s²", ">= 0",
-                         "give the vessel an external_stiffness in that mode (autopilot, lines) "
-                         "or simulate a lower speed");
-    }
+    const StaticDivergence s = staticDivergence(mass, stiffness);
+    if (s.stable)
+        return;
+    throw InputError("at " + num(msToKnots(speed)) +
+                         " kn the time-domain model is statically "
+                         "unstable in " +
+                         modeLabels[std::size_t(6 * s.body + s.mode)] +
+                         " (the speed terms of the radiation, e.g. the Munk moment −U² A22(0) "
+                         "in yaw, exceed the restoring)",
+                     "stiffness eigenvalue " + num(s.eigenvalue) + " 1/s²", ">= 0",
+                     "give the vessel an external_stiffness in that mode (autopilot, lines) "
+                     "or simulate a lower speed");
 }
 
 /// Refuses a model with a mode without restoring (a null vector of C + C_U + couplings: a
