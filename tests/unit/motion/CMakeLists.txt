@@ -11,3 +11,6 @@ davit_add_test(NAME test_forward_speed SOURCES test_forward_speed.cpp
 # Stability, the vessel lid key, lids from the input against Davit's lid (issue 15).
 davit_add_test(NAME test_vessel_inputs SOURCES test_vessel_inputs.cpp
                LIBS davit_motion davit_hydro davit_mesh LABELS unit TIMEOUT 300)
+# The pair's speed-term identities, the scattering plan's guard, static divergence (issue 16).
+davit_add_test(NAME test_speed_checks SOURCES test_speed_checks.cpp
+               LIBS davit_motion davit_hydro davit_mesh LABELS unit TIMEOUT 300)

@@ -227,10 +227,57 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(InputError, computeCellDoubts(tf, st, kSea, CellFlagInputs{}));
     }
 
+    void staticInstabilityFollowsTheVesselsItReaches()
+    {
+        // Issue 16 (d): a static instability of the configuration at a speed flags every cell of
+        // that speed whose parameter depends on a vessel the instability reaches
+        // (SpeedInstability::reaches: bit 0 ship, bit 1 boat), whatever the heading; stable
+        // configurations and other speeds are not flagged. Here: alone, the ship unstable at
+        // the second speed and reaching only the ship (as in free_floating); interaction
+        // reaching both; the eigenvalue is carried into the doubt and its reason.
+        const std::vector<double> w = linspace(0.2, 3.0, 57);
+        LarInput in = constantRoll(w);
+        in.speeds = {0.0, 5.0};
+        in.allocate();
+        for (LarMotionSet& m : in.motions) {
+            for (auto& x : m.ship)
+                x[3] = 0.01;
+            for (auto& x : m.boat)
+                x[3] = 0.02;
+        }
+        const LarTransferFunctions tf = computeLarTransferFunctions(in);
+        const LarStatistics st = computeLarStatistics(tf, kSea);
+        CellFlagInputs f = quietInputs(2);
+        f.instability[index(Configuration::Alone)] = {SpeedInstability{}, {1, -0.002}};
+        f.instability[index(Configuration::Interaction)] = {SpeedInstability{}, {3, -0.0035}};
+        const auto d = computeCellDoubts(tf, st, kSea, f);
+        const auto at = [&](Configuration c, LarParameter p, int s) {
+            return d[index(c)][index(p)].at(s, 0);
+        };
+        const CellFlag u = CellFlag::StaticallyUnstable;
+        QVERIFY(at(Configuration::Alone, LarParameter::ShipRoll, 1).has(u));
+        QVERIFY(at(Configuration::Alone, LarParameter::CraneTipVerticalAcceleration, 1).has(u));
+        QVERIFY(at(Configuration::Alone, LarParameter::RelativeLateralDisplacement, 1).has(u));
+        QVERIFY(!at(Configuration::Alone, LarParameter::BoatRoll, 1).has(u));
+        QVERIFY(!at(Configuration::Alone, LarParameter::ShipRoll, 0).has(u));
+        QVERIFY(at(Configuration::Interaction, LarParameter::BoatRoll, 1).has(u));
+        QVERIFY(!at(Configuration::Interaction, LarParameter::BoatRoll, 0).has(u));
+        QVERIFY(!at(Configuration::FreeFloating, LarParameter::ShipRoll, 1).has(u));
+        const CellDoubt ship = at(Configuration::Alone, LarParameter::ShipRoll, 1);
+        QCOMPARE(ship.staticEigenvalue, -0.002);
+        const auto reasons = cellDoubtReasons(ship);
+        QCOMPARE(int(reasons.size()), 1);
+        QVERIFY(reasons[0].find("statically unstable") != std::string::npos);
+        QVERIFY(reasons[0].find("-0.002") != std::string::npos);
+        // One entry per speed or none.
+        f.instability[index(Configuration::Alone)] = {SpeedInstability{}};
+        QVERIFY_THROWS_EXCEPTION(InputError, computeCellDoubts(tf, st, kSea, f));
+    }
+
     void namesRoundTrip()
     {
-        for (std::uint16_t bits :
-             {std::uint16_t(0), std::uint16_t(1), std::uint16_t(0x81), std::uint16_t(0xff)})
+        for (std::uint16_t bits : {std::uint16_t(0), std::uint16_t(1), std::uint16_t(0x81),
+                                   std::uint16_t(0xff), std::uint16_t(0x1ff)})
             QCOMPARE(cellFlagsFromNames(cellFlagNames(bits)), bits);
         QCOMPARE(cellFlagNames(static_cast<std::uint16_t>(CellFlag::TruncatedSpectrum) |
                                static_cast<std::uint16_t>(CellFlag::OmegaEAboveGrid)),
