@@ -314,8 +314,13 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                     const double tail =
                         tailOf(tf.omegas, sum.absH2, probeOmegas, probeH2, sea.spectrum, tailRule);
                     d.truncatedShare = m0 + tail > 0.0 ? tail / (m0 + tail) : 0.0;
-                    d.froude = std::max(ship ? in.shipFroude[static_cast<std::size_t>(s)] : 0.0,
-                                        boat ? in.boatFroude[static_cast<std::size_t>(s)] : 0.0);
+                    // With interaction every motion is solved with both hulls' speed terms (the
+                    // ship's roll at speed follows the boat's, docs/validation.md "The frigate's
+                    // roll at speed with the boat alongside"): both vessels' Froude numbers count.
+                    const bool coupled = c == index(Configuration::Interaction);
+                    d.froude = std::max(
+                        ship || coupled ? in.shipFroude[static_cast<std::size_t>(s)] : 0.0,
+                        boat || coupled ? in.boatFroude[static_cast<std::size_t>(s)] : 0.0);
                     // The roll of the parameter's vessel nearest (or beyond) its limit.
                     double worst = -1.0;
                     auto roll = [&](bool use, const Eigen::MatrixXd& rms, double limit) {

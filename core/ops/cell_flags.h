@@ -25,7 +25,10 @@
 //                            wave: the largest a fully reflecting wall gives (standing wave);
 //                            more is the potential-flow gap resonance (interaction only);
 //   froude_above_range       a vessel the parameter depends on runs at Fn = U/√(gL) above
-//                            kMaxValidFroudeNumber (motion/forward_speed.h, 0.4);
+//                            kMaxValidFroudeNumber (motion/forward_speed.h, 0.4); with
+//                            interaction every parameter depends on both vessels here (the
+//                            coupled solution carries each hull's speed terms into the other's
+//                            motions: the frigate's roll at 9 kn follows the RHIB's pitch);
 //   large_roll               the significant roll amplitude 2σ of a vessel the parameter
 //                            depends on exceeds that vessel's linear-roll limit (rollLimit*:
 //                            the heel at which its GZ curve departs 10 % from GM·φ, study

@@ -192,7 +192,7 @@ private slots:
         // divergence (stable). System: a box with a yaw spring k and sway spring; at ω_e -> 0
         // the speed terms add −U² A22(0) to C66 (forward_speed.h; A26(0) = 0 by the box's fore-aft
         // symmetry), so the yaw mode diverges above U* = sqrt(k / A22(0)): stable at 0.99 U*,
-        // unstable in yaw at 1.01 U* (the pitch threshold sqrt(C55/A33(0)) is far above).
+        // unstable in yaw at 1.01 U* (the pitch threshold, below, is far above).
         Eigen::MatrixXd m = Eigen::MatrixXd::Identity(6, 6) * 2.0,
                         c = Eigen::MatrixXd::Identity(6, 6);
         c(5, 5) = -0.3;
@@ -221,6 +221,18 @@ private slots:
         QVERIFY(!above.stable && above.body == 0 && above.mode == 5);
         qInfo("U* = %.3f m/s (A22(0) = %.4g kg), λ at 1.01 U* = %.3g 1/s²", uStar, a22,
               above.eigenvalue);
+        // Pitch (the RHIB's mechanism at 9-10 kn, docs/validation.md): −U² A33(0) joins C55;
+        // with the heave-pitch coupling the 2 x 2 static block diverges at
+        // U*² = (C55 − C35 C53 / C33) / A33(0) (yaw held by a stiff spring here).
+        MotionSystem pitch = sys;
+        pitch.bodies[0].externalStiffness(5, 5) = 1e13;
+        const Eigen::MatrixXd c0 = staticMatrices(pitch, 0.0).stiffness;
+        const double a33 = interpolateRadiation(db, 0.0).addedMass(2, 2);
+        const double uPitch = std::sqrt((c0(4, 4) - c0(2, 4) * c0(4, 2) / c0(2, 2)) / a33);
+        QVERIFY(staticDivergence(pitch, 0.99 * uPitch).stable);
+        const StaticDivergence pitched = staticDivergence(pitch, 1.01 * uPitch);
+        QVERIFY(!pitched.stable && pitched.body == 0 && pitched.mode == 4);
+        qInfo("pitch: U* = %.3f m/s (A33(0) = %.4g kg)", uPitch, a33);
         const StaticMatrices sm = staticMatrices(sys, 1.01 * uStar);
         QVERIFY(std::abs(sm.stiffness(5, 5) - (k - std::pow(1.01 * uStar, 2) * a22)) < 1e-9 * k);
     }

@@ -193,9 +193,9 @@ private slots:
 
     void froudeAndRollFlagsFollowTheVessels()
     {
-        // The boat at Fn 0.65 (the RHIB at 12 kn): its parameters and the relative ones are
-        // flagged, the ship's are not. Roll: the boat's 2σ = 2·0.02·σ_η rad against a limit of
-        // half that: large_roll on the boat's parameters only.
+        // The boat at Fn 0.65 (the RHIB at 12 kn): without interaction its parameters and the
+        // relative ones are flagged, the ship's are not. Roll: the boat's 2σ = 2·0.02·σ_η rad
+        // against a limit of half that: large_roll on the boat's parameters only.
         const std::vector<double> w = linspace(0.2, 3.0, 57);
         const LarTransferFunctions tf = computeLarTransferFunctions(constantRoll(w));
         const LarStatistics st = computeLarStatistics(tf, kSea);
@@ -205,8 +205,13 @@ private slots:
         f.boatRollLimit = 0.5 * 2.0 * 0.02 * sigmaEta;
         const auto d = computeCellDoubts(tf, st, kSea, f);
         const auto flagsOf = [&](LarParameter p) {
-            return d[index(Configuration::Interaction)][index(p)].at(0, 0);
+            return d[index(Configuration::Alone)][index(p)].at(0, 0);
         };
+        // With interaction the ship's motions are solved with the boat's speed terms: every
+        // parameter carries the boat's Froude number (issue 16, the frigate's roll at speed).
+        for (LarParameter p : {LarParameter::ShipRoll, LarParameter::CraneTipVerticalAcceleration})
+            QVERIFY(d[index(Configuration::Interaction)][index(p)].at(0, 0).has(
+                CellFlag::FroudeAboveRange));
         QVERIFY(flagsOf(LarParameter::BoatRoll).has(CellFlag::FroudeAboveRange));
         QVERIFY(flagsOf(LarParameter::BoatVerticalAcceleration).has(CellFlag::FroudeAboveRange));
         QVERIFY(flagsOf(LarParameter::RelativeLateralDisplacement).has(CellFlag::FroudeAboveRange));
