@@ -100,25 +100,30 @@ staticInstabilities(const ConfigurationSystems& systems, const std::vector<doubl
         std::vector<Found> found; // one per (body, mode)
         for (std::size_t is = 0; is < speeds.size(); ++is) {
             const StaticMatrices m = staticMatrices(sys, speeds[is]);
-            // Interaction: one coupled system. Otherwise each 6 x 6 block alone (alone: the ship
-            // block is the ship alone, the boat block the boat held relative to a fixed ship).
+            // Interaction: one coupled system (its flags), and each vessel's block for the
+            // warnings (the whole reports only its most negative mode). Otherwise each 6 x 6
+            // block alone (alone: the ship block is the ship alone, the boat block the boat
+            // held relative to a fixed ship).
             std::vector<std::pair<int, StaticDivergence>> checks; // (first mode index, result)
             if (c == Configuration::Interaction)
                 checks.emplace_back(0, staticDivergence(m.mass, m.stiffness));
-            else
-                for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
-                    checks.emplace_back(6 * b,
-                                        staticDivergence(m.mass.block<6, 6>(6 * b, 6 * b),
-                                                         m.stiffness.block<6, 6>(6 * b, 6 * b)));
-            for (const auto& [offset, st] : checks) {
-                if (st.stable)
+            for (int b = 0; b < static_cast<int>(sys.bodies.size()); ++b)
+                checks.emplace_back(6 * b, staticDivergence(m.mass.block<6, 6>(6 * b, 6 * b),
+                                                            m.stiffness.block<6, 6>(6 * b, 6 * b)));
+            const bool coupled = c == Configuration::Interaction;
+            for (std::size_t k = 0; k < checks.size(); ++k) {
+                const auto& [offset, st] = checks[k];
+                // Coupled: the whole decides; a block only names the mode when it is unstable.
+                if (st.stable || (coupled && k > 0 && checks[0].second.stable))
                     continue;
                 const int body = offset / 6 + st.body;
                 SpeedInstability& u = row[is];
-                u.reaches |= c == Configuration::Interaction ? 3u
-                             : body == 0                     ? (c == Configuration::Alone ? 3u : 1u)
-                                                             : 2u;
-                u.eigenvalue = std::min(u.eigenvalue, st.eigenvalue);
+                if (!coupled || k == 0) {
+                    u.reaches |= coupled     ? 3u
+                                 : body == 0 ? (c == Configuration::Alone ? 3u : 1u)
+                                             : 2u;
+                    u.eigenvalue = std::min(u.eigenvalue, st.eigenvalue);
+                }
                 auto it = std::find_if(found.begin(), found.end(), [&](const Found& f) {
                     return f.body == body && f.mode == st.mode;
                 });
@@ -134,8 +139,9 @@ staticInstabilities(const ConfigurationSystems& systems, const std::vector<doubl
             char buf[480];
             std::snprintf(buf, sizeof buf,
                           "%s: '%s' is statically unstable in %s at %.4g-%.4g kn (stiffness "
-                          "eigenvalue down to %.3g 1/s²: the speed terms' Munk moment exceeds "
-                          "its restoring, e.g. the autopilot's external_stiffness); those cells "
+                          "eigenvalue down to %.3g 1/s²: the speed terms' Munk moment and lift "
+                          "exceed its restoring: hydrostatics, external_stiffness, lines); those "
+                          "cells "
                           "are flagged statically_unstable (the frequency domain gives the "
                           "steady state of a vessel that would diverge; the time domain refuses "
                           "them)",
