@@ -113,6 +113,8 @@ const std::array<CellFlagInfo, kCellFlagCount>& cellFlagInfos()
         {CellFlag::LargeRoll, "large_roll", "roll amplitude beyond the linear range of the vessel"},
         {CellFlag::TruncatedSpectrum, "truncated_spectrum",
          "response spectrum truncated at the top of the frequency grid"},
+        {CellFlag::StaticallyUnstable, "statically_unstable",
+         "vessel statically (directionally) unstable at this speed: Munk moment beyond restoring"},
     }};
     return infos;
 }
@@ -260,6 +262,10 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                       in.boatFroude.size() == tf.speeds.size(),
                   "Froude numbers are needed per speed", std::to_string(in.shipFroude.size()),
                   std::to_string(ns), "one per speed and vessel");
+    for (const auto& u : in.instability)
+        DAVIT_REQUIRE(u.empty() || u.size() == tf.speeds.size(),
+                      "static instabilities are needed per speed (or none)",
+                      std::to_string(u.size()), std::to_string(ns), "one per speed");
     const SpectralQuadrature quad(tf.omegas, sea.spectrum);
     const std::vector<double>& qs = quad.weights();
     const std::vector<std::vector<int>> map = spreadingHeadingMap(tf.headings, sea.spreading);
@@ -308,8 +314,13 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                     const double tail =
                         tailOf(tf.omegas, sum.absH2, probeOmegas, probeH2, sea.spectrum, tailRule);
                     d.truncatedShare = m0 + tail > 0.0 ? tail / (m0 + tail) : 0.0;
-                    d.froude = std::max(ship ? in.shipFroude[static_cast<std::size_t>(s)] : 0.0,
-                                        boat ? in.boatFroude[static_cast<std::size_t>(s)] : 0.0);
+                    // With interaction every motion is solved with both hulls' speed terms (the
+                    // ship's roll at speed follows the boat's, docs/validation.md "The frigate's
+                    // roll at speed with the boat alongside"): both vessels' Froude numbers count.
+                    const bool coupled = c == index(Configuration::Interaction);
+                    d.froude = std::max(
+                        ship || coupled ? in.shipFroude[static_cast<std::size_t>(s)] : 0.0,
+                        boat || coupled ? in.boatFroude[static_cast<std::size_t>(s)] : 0.0);
                     // The roll of the parameter's vessel nearest (or beyond) its limit.
                     double worst = -1.0;
                     auto roll = [&](bool use, const Eigen::MatrixXd& rms, double limit) {
@@ -324,6 +335,12 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                     };
                     roll(ship, shipRoll, in.shipRollLimit);
                     roll(boat, boatRoll, in.boatRollLimit);
+                    const auto& unstable = in.instability[static_cast<std::size_t>(c)];
+                    if (static_cast<std::size_t>(s) < unstable.size()) {
+                        const SpeedInstability& u = unstable[static_cast<std::size_t>(s)];
+                        if (((u.reaches & 1u) && ship) || ((u.reaches & 2u) && boat))
+                            d.staticEigenvalue = u.eigenvalue;
+                    }
                     auto set = [&](CellFlag f, bool on) {
                         if (on)
                             d.flags |= bit(f);
@@ -337,6 +354,7 @@ computeCellDoubts(const LarTransferFunctions& tf, const LarStatistics& st, const
                     set(CellFlag::FroudeAboveRange, d.froude > kMaxValidFroudeNumber);
                     set(CellFlag::LargeRoll, d.rollAmplitude > d.rollLimit);
                     set(CellFlag::TruncatedSpectrum, d.truncatedShare > kShareThreshold);
+                    set(CellFlag::StaticallyUnstable, d.staticEigenvalue < 0.0);
                 }
         }
     return out;
@@ -410,6 +428,14 @@ std::vector<std::string> cellDoubtReasons(const CellDoubt& d)
     if (d.has(CellFlag::TruncatedSpectrum))
         r.push_back("about " + percent(d.truncatedShare) +
                     " of m0 beyond the top of the frequency grid: extend omega_rad_s");
+    if (d.has(CellFlag::StaticallyUnstable)) {
+        std::snprintf(buf, sizeof buf,
+                      "statically unstable at this speed (stiffness eigenvalue %.3g 1/s²: the "
+                      "speed terms' Munk moment exceeds the restoring); the time domain refuses "
+                      "it",
+                      d.staticEigenvalue);
+        r.push_back(buf);
+    }
     return r;
 }
 
