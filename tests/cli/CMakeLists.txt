@@ -25,4 +25,6 @@ add_test(NAME test_cli_simulate
                  -DDATA=${PROJECT_SOURCE_DIR}/tests/data/study/simulate
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/simulate_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.cmake)
-set_tests_properties(test_cli_simulate PROPERTIES LABELS unit TIMEOUT 600)
+math(EXPR _timeout "600 * ${DAVIT_TEST_TIMEOUT_FACTOR}")
+set_tests_properties(test_cli_simulate PROPERTIES LABELS unit TIMEOUT ${_timeout}
+                     ENVIRONMENT "${DAVIT_SANITIZER_ENV}")
