@@ -17,11 +17,12 @@ JOBS ?= $(shell nproc)
 DEMO_STUDY := resources/demo/demo.davit
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?=
-# Sanitizer builds: fatal UBSan reports with a stack, LeakSanitizer's suppressions for system
-# libraries (tests/sanitizers/lsan.supp); also set per test by CMake, here for the CLI tests.
+# Sanitizer builds: fatal UBSan reports with a stack, AddressSanitizer's and LeakSanitizer's
+# suppressions for system libraries (tests/sanitizers/*.supp); also set per test by CMake, here
+# for the CLI tests.
 ifeq ($(PRESET),asan)
 export UBSAN_OPTIONS ?= print_stacktrace=1:halt_on_error=1
-export ASAN_OPTIONS ?= detect_leaks=1:strict_string_checks=1:check_initialization_order=1
+export ASAN_OPTIONS ?= detect_leaks=1:strict_string_checks=1:check_initialization_order=1:suppressions=$(CURDIR)/tests/sanitizers/asan.supp
 export LSAN_OPTIONS ?= suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
 endif
 

@@ -46,12 +46,13 @@ function(davit_core_module)
 endfunction()
 
 # The environment of a test in a sanitizer build (DAVIT_SANITIZE): stack traces on UBSan
-# reports; LeakSanitizer's suppressions for leaks inside system libraries (tests/sanitizers).
+# reports; AddressSanitizer's and LeakSanitizer's suppressions for reports inside system
+# libraries (tests/sanitizers, each entry says why it is not ours).
 set(DAVIT_SANITIZER_ENV)
 if(DAVIT_SANITIZE)
   set(DAVIT_SANITIZER_ENV
       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
-      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1"
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/asan.supp"
       "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
 endif()
 

@@ -223,6 +223,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
 MainWindow::~MainWindow()
 {
+    // The document is a child, deleted by ~QWidget after this body and the members: its undo
+    // stack then emits cleanChanged, which must not reach updateTitle() on a window that is no
+    // longer a MainWindow (UBSan: "downcast ... which does not point to an object of type
+    // 'MainWindow'").
+    disconnect(m_doc, nullptr, this, nullptr);
+    disconnect(m_doc->undoStack(), nullptr, this, nullptr);
     setLogSink({});
     if (m_runTask)
         m_runTask->cancel();

@@ -48,6 +48,10 @@ VtkHost::VtkHost(QWidget* parent) : QOpenGLWidget(parent)
 
 VtkHost::~VtkHost()
 {
+    // ~QOpenGLWidget destroys the context after this body and the members: its
+    // aboutToBeDestroyed must not reach the handler below then (the object is no longer a
+    // VtkHost and m_window is gone; UBSan: "member call ... not an object of type VtkHost").
+    disconnect(m_contextConnection);
     if (context()) {
         makeCurrent();
         finalizeVtk();
@@ -112,15 +116,14 @@ void VtkHost::initializeGL()
     m_window->SetIsDirect(1);
     m_initialized = true;
     updateVtkSize();
-    // Free VTK's GL objects while the context still exists.
-    if (!m_contextWatched) {
-        m_contextWatched = true;
-        connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-            makeCurrent();
-            finalizeVtk();
-            doneCurrent();
-        });
-    }
+    // Free VTK's GL objects while the context still exists. A reparented widget gets a new
+    // context (and initializeGL() again): watch the current one only.
+    disconnect(m_contextConnection);
+    m_contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        makeCurrent();
+        finalizeVtk();
+        doneCurrent();
+    });
 }
 
 void VtkHost::updateVtkSize()

@@ -63,7 +63,8 @@ private:
     vtkSmartPointer<vtkGenericRenderWindowInteractor> m_interactor;
     bool m_inPaint = false;
     bool m_initialized = false;
-    bool m_contextWatched = false;
+    /// aboutToBeDestroyed of the current context -> finalizeVtk(); cut in the destructor.
+    QMetaObject::Connection m_contextConnection;
     int m_wheelAccumulator = 0;
     QPoint m_pressPos;
     bool m_dragged = false;
