@@ -10,6 +10,7 @@
 #include "polar_painter.h"
 #include "polar_policy.h"
 #include "polar_view.h"
+#include "session_adapter.h"
 #include "study_document.h"
 #include "study_scene.h"
 #include "vessel_editor.h"
@@ -114,6 +115,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     setObjectName(QStringLiteral("DavitMainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/davit.svg")));
     m_doc = new StudyDocument(this);
+    m_session = new SessionAdapter(m_doc, this);
 
     m_tabs = new QTabWidget(this);
     m_view = new HullView(m_tabs);
@@ -224,8 +226,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 MainWindow::~MainWindow()
 {
     setLogSink({});
-    if (m_runTask)
-        m_runTask->cancel();
+    m_session->cancel();
     if (m_sceneTask)
         m_sceneTask->cancel();
 }
@@ -655,7 +656,7 @@ void MainWindow::refreshTree()
             .arg(QString::fromStdString(s.statistic)),
         kPageGrid);
     QTreeWidgetItem* r =
-        add(nullptr, m_results ? tr("Results") : tr("Results (not run)"), kPageResults);
+        add(nullptr, results() ? tr("Results") : tr("Results (not run)"), kPageResults);
     for (int i = 0; i < m_parameter->count(); ++i)
         add(r, m_parameter->itemText(i), kPageResults, i + 1);
     m_tree->expandAll();
@@ -690,7 +691,9 @@ QString MainWindow::messagesText() const
 void MainWindow::openStudy(const QString& path)
 {
     m_doc->open(path); // throws; unchanged on failure
-    m_results.reset();
+    m_session->clearResults();
+    m_resultsStale = false;
+    m_whatIfNote.clear();
     m_parameter->clear();
     m_polar->clear(tr("No results yet: Study > Run (Ctrl+R)."));
     addRecent(QFileInfo(path).absoluteFilePath());
@@ -866,20 +869,16 @@ void MainWindow::rebuildScene()
     if (m_sceneTask)
         m_sceneTask->cancel(); // its result is dropped by the generation check
     const int gen = ++m_sceneGeneration;
-    Study study = m_doc->study();
-    try {
-        study = studyForRun(); // the 3D view shows unsaved vessel edits too
-    } catch (const std::exception& e) {
-        appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
-    }
+    const Study study = m_doc->study();
+    const VesselOverrides vessels = m_doc->vesselOverrides(); // unsaved vessel edits too
     std::vector<HullObject> imported;
     for (const ImportedHull& h : m_doc->importedHulls())
         imported.push_back({QStringLiteral("imported: ") + h.name, h.mesh, HullRole::Hull, {}});
     QPointer<MainWindow> self(this);
     BackgroundTask* task = BackgroundTask::start(
         this, tr("Loading hulls"),
-        [self, gen, study, imported](Feedback& fb) -> std::function<void()> {
-            SceneData scene = buildScene(study, fb);
+        [self, gen, study, vessels, imported](Feedback& fb) -> std::function<void()> {
+            SceneData scene = buildScene(study, vessels, fb);
             for (const HullObject& o : imported)
                 scene.objects.push_back(o);
             return [self, gen, scene = std::move(scene)]() mutable {
@@ -917,97 +916,56 @@ void MainWindow::runStudy()
         m_statusText->setText(tr("Open a study first (File > Open Demo)."));
         return;
     }
-    if (m_runTask) {
+    if (!m_session->run())
         m_statusText->setText(tr("A run is already in progress."));
+}
+
+void MainWindow::runFinished(double seconds)
+{
+    const std::shared_ptr<const StudyResults> r = results();
+    if (!r)
         return;
+    appendMessage(static_cast<int>(LogLevel::Info),
+                  tr("Study run finished in %1 s").arg(seconds, 0, 'f', 1));
+    // The run's warnings (summary.json's), e.g. a read-only cache, unless logged.
+    const QString shown = messagesText();
+    for (const std::string& w : r->warnings)
+        if (!shown.contains(QString::fromStdString(w)))
+            appendMessage(static_cast<int>(LogLevel::Warning), QString::fromStdString(w));
+    const QString previous = m_parameter->currentData().toString();
+    m_parameter->blockSignals(true);
+    m_parameter->clear();
+    for (const PolarGrid& g : r->grids)
+        if (g.configuration == "interaction")
+            m_parameter->addItem(QString::fromStdString(g.label),
+                                 QString::fromStdString(g.parameter));
+    // The combined map: every limit holds (the session's operability).
+    m_parameter->addItem(tr("Operability (all limits)"), QStringLiteral("operability_utilisation"));
+    const int keep = m_parameter->findData(previous);
+    m_parameter->setCurrentIndex(keep >= 0 ? keep : 0);
+    m_parameter->blockSignals(false);
+    int fromCache = 0, computed = 0;
+    for (const HydroProvenance& p : r->provenance) {
+        fromCache += p.fromCache;
+        computed += p.computed;
     }
-    Study study;
-    try {
-        study = studyForRun();
-    } catch (const std::exception& e) {
-        appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
-        m_statusText->setText(QString::fromUtf8(e.what()));
-        return;
-    }
-    const Study docStudy = m_doc->study();
-    m_runVessels = vesselsSignature();
-    QPointer<MainWindow> self(this);
-    QElapsedTimer* clock = new QElapsedTimer;
-    clock->start();
-    m_runTask = BackgroundTask::start(
-        this, tr("Running the study"),
-        [self, study, docStudy, clock](Feedback& fb) -> std::function<void()> {
-            std::shared_ptr<StudyResults> r = runStudyPipeline(study, fb);
-            return [self, r, docStudy, clock] {
-                const qint64 ms = clock->elapsed();
-                delete clock;
-                if (!self)
-                    return;
-                self->m_runTask = nullptr;
-                // The run read the edited vessels from temporary copies: keep the document's
-                // own vessel paths so later edits compare against the study as the user has it.
-                r->setup.study.ship = docStudy.ship;
-                r->setup.study.boat = docStudy.boat;
-                self->m_results = r;
-                self->appendMessage(static_cast<int>(LogLevel::Info),
-                                    tr("Study run finished in %1 s").arg(ms / 1000.0, 0, 'f', 1));
-                // The run's warnings (summary.json's), e.g. a read-only cache, unless logged.
-                const QString shown = self->messagesText();
-                for (const std::string& w : r->warnings)
-                    if (!shown.contains(QString::fromStdString(w)))
-                        self->appendMessage(static_cast<int>(LogLevel::Warning),
-                                            QString::fromStdString(w));
-                const QString previous = self->m_parameter->currentData().toString();
-                self->m_parameter->blockSignals(true);
-                self->m_parameter->clear();
-                for (const PolarGrid& g : resultGrids(*r, true))
-                    if (g.configuration == "interaction")
-                        self->m_parameter->addItem(QString::fromStdString(g.label),
-                                                   QString::fromStdString(g.parameter));
-                // The combined map: every limit holds (ops/limits.h computeOperability).
-                self->m_parameter->addItem(tr("Operability (all limits)"),
-                                           QStringLiteral("operability_utilisation"));
-                const int keep = self->m_parameter->findData(previous);
-                self->m_parameter->setCurrentIndex(keep >= 0 ? keep : 0);
-                self->m_parameter->blockSignals(false);
-                int fromCache = 0, computed = 0;
-                for (const HydroProvenance& p : r->provenance) {
-                    fromCache += p.fromCache;
-                    computed += p.computed;
-                }
-                self->m_whatIfNote =
-                    tr("Run finished in %1 s: hydrodynamics %2")
-                        .arg(ms / 1000.0, 0, 'f', 1)
-                        .arg(computed == 0    ? tr("all from the cache")
-                             : fromCache == 0 ? tr("computed (%1 frequencies)").arg(computed)
-                                              : tr("%1 frequencies from the cache, %2 computed")
-                                                    .arg(fromCache)
-                                                    .arg(computed));
-                self->m_statusText->setText(self->m_whatIfNote);
-                self->showResults();
-                self->refreshTree();
-                self->m_tabs->setCurrentIndex(1);
-                self->updateResultsAfterEdit(); // edits made while it ran
-            };
-        },
-        [self, clock](const QString& error, bool cancelled) {
-            delete clock;
-            if (!self)
-                return;
-            self->m_runTask = nullptr;
-            self->appendMessage(static_cast<int>(cancelled ? LogLevel::Warning : LogLevel::Error),
-                                cancelled ? tr("Study run cancelled") : error);
-            self->m_statusText->setText(cancelled ? tr("Cancelled") : error);
-        });
-    trackTask(m_runTask, true);
+    m_resultsStale = false;
+    m_whatIfNote = tr("Run finished in %1 s: hydrodynamics %2")
+                       .arg(seconds, 0, 'f', 1)
+                       .arg(computed == 0    ? tr("all from the cache")
+                            : fromCache == 0 ? tr("computed (%1 frequencies)").arg(computed)
+                                             : tr("%1 frequencies from the cache, %2 computed")
+                                                   .arg(fromCache)
+                                                   .arg(computed));
+    m_statusText->setText(m_whatIfNote);
+    showResults();
+    refreshTree();
+    m_tabs->setCurrentIndex(1);
 }
 
 void MainWindow::cancelWork()
 {
-    if (m_runTask)
-        m_runTask->cancel();
-    if (m_recomputeTask)
-        m_recomputeTask->cancel();
+    m_session->cancel();
     if (m_sceneTask)
         m_sceneTask->cancel();
 }
@@ -1022,66 +980,58 @@ int MainWindow::currentParameter() const
     return -1;
 }
 
+std::shared_ptr<const StudyResults> MainWindow::results() const
+{
+    return m_session->results();
+}
+
 void MainWindow::showResults()
 {
-    if (!m_results || m_parameter->currentIndex() < 0)
+    if (!results() || m_parameter->currentIndex() < 0)
         return;
-    const bool significant = m_statistic->currentIndex() == 0;
-    const Statistic st = significant ? Statistic::Significant : Statistic::Rms;
+    const StudySession& session = m_session->session();
+    const Statistic st = m_statistic->currentIndex() == 0 ? Statistic::Significant : Statistic::Rms;
     const std::string name = m_parameter->currentData().toString().toStdString();
-    const Study& study = m_results->setup.study;
-    OperatorLimits limits = OperatorLimits::defaults();
     try {
-        limits = studyLimits(study);
+        if (name == "operability_utilisation") {
+            // Combined map: largest value/limit over every limit, contour at 1 = operable
+            // boundary.
+            const OperabilityView a = session.operability(Configuration::Alone, st);
+            const OperabilityView i = session.operability(Configuration::Interaction, st);
+            auto pct = [](const OperabilityView& m) {
+                return tr("operable %1 % of cells").arg(100.0 * m.map.operableFraction, 0, 'f', 0);
+            };
+            m_polar->setGrids(a.utilisation, i.utilisation,
+                              differenceGrid(i.utilisation, a.utilisation),
+                              {pct(a), pct(i), QString()});
+        } else {
+            // The limit in the shown statistic (a significant limit is twice the RMS one).
+            m_polar->setGrids(session.grid(name, "alone", st),
+                              session.grid(name, "interaction", st),
+                              session.grid(name, "difference", st));
+        }
     } catch (const std::exception& e) {
         appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
-    }
-    if (name == "operability_utilisation") {
-        // Combined map: largest value/limit over every limit, contour at 1 = operable boundary.
-        const LarStatistics& stats = m_results->statistics;
-        const OperabilityMap a = computeOperability(stats, limits, Configuration::Alone);
-        const OperabilityMap i = computeOperability(stats, limits, Configuration::Interaction);
-        const PolarGrid ga = a.utilisationGrid(stats.seaState, st);
-        const PolarGrid gi = i.utilisationGrid(stats.seaState, st);
-        auto pct = [](const OperabilityMap& m) {
-            return tr("operable %1 % of cells").arg(100.0 * m.operableFraction, 0, 'f', 0);
-        };
-        m_polar->setGrids(ga, gi, differenceGrid(gi, ga), {pct(a), pct(i), QString()});
-    } else {
-        // The limit in the shown statistic (a significant limit is twice the RMS one).
-        const std::vector<PolarGrid> grids = allLarPolarGrids(m_results->statistics, st, &limits);
-        const PolarGrid *alone = nullptr, *inter = nullptr, *diff = nullptr;
-        for (const PolarGrid& g : grids) {
-            if (g.parameter != name)
-                continue;
-            if (g.configuration == "alone")
-                alone = &g;
-            else if (g.configuration == "interaction")
-                inter = &g;
-            else if (g.configuration == "difference")
-                diff = &g;
-        }
-        if (alone && inter && diff)
-            m_polar->setGrids(*alone, *inter, *diff);
     }
     m_polar->setInfoText(resultsInfoText());
 }
 
 void MainWindow::showCell(int speed, int heading)
 {
-    if (!m_results || speed < 0 || heading < 0)
+    const std::shared_ptr<const StudyResults> r = results();
+    if (!r || speed < 0 || heading < 0)
         return;
     int parameter = currentParameter();
     QString prefix;
     if (parameter < 0 && m_parameter->currentData().toString() == "operability_utilisation") {
         // The operability map's cell: the curves of the parameter that governs it.
-        const OperabilityMap m = computeOperability(
-            m_results->statistics, studyLimits(m_results->setup.study), Configuration::Interaction);
+        const OperabilityMap m =
+            m_session->session().operability(Configuration::Interaction, Statistic::Rms).map;
         if (speed < m.governing.rows() && heading < m.governing.cols())
             parameter = m.governing(speed, heading);
         prefix = tr("governing ");
     }
-    const CellCurves c = cellCurves(*m_results, parameter, speed, heading);
+    const CellCurves c = cellCurves(*r, parameter, speed, heading);
     if (c.omega.empty())
         return;
     if (!prefix.isEmpty())
@@ -1106,9 +1056,10 @@ std::pair<PolarGrid, PolarPaintOptions> MainWindow::exportSource(int config) con
         return {v->grid(), o};
     }
     const std::string name = m_parameter->currentData().toString().toStdString();
-    if (!m_results || name == "operability_utilisation" || config != 3)
+    if (!results() || name == "operability_utilisation" || config != 3)
         return {};
-    const std::vector<PolarGrid> grids = resultGrids(*m_results, m_statistic->currentIndex() == 0);
+    const std::vector<PolarGrid> grids = m_session->session().grids(
+        m_statistic->currentIndex() == 0 ? Statistic::Significant : Statistic::Rms);
     for (const PolarGrid& g : grids)
         if (g.parameter == name && g.configuration == "free_floating")
             return {g, colourPolicy(g, colourPartners(g, grids))};
@@ -1185,7 +1136,7 @@ bool MainWindow::waitIdle(int timeoutMs)
     t.start();
     while (t.elapsed() < timeoutMs) {
         QApplication::processEvents(QEventLoop::AllEvents, 50);
-        if (m_runningTasks == 0 && !m_sceneTimer->isActive())
+        if (m_runningTasks == 0 && !m_sceneTimer->isActive() && !m_session->isBusy())
             return true;
         QThread::msleep(5);
     }
@@ -1236,157 +1187,43 @@ void MainWindow::addResultsMenus()
         if (a->menu() && a->text() == tr("&Help"))
             before = a;
     menuBar()->insertMenu(before, tools);
-
-    m_whatIfTimer = new QTimer(this);
-    m_whatIfTimer->setSingleShot(true);
-    m_whatIfTimer->setInterval(250); // a sea-state spin box being turned: recompute once
-    connect(m_whatIfTimer, &QTimer::timeout, this, &MainWindow::recomputeInBackground);
-    connect(m_doc, &StudyDocument::changed, this, &MainWindow::updateResultsAfterEdit);
+    connectSession();
 }
 
-namespace {
-/// Same study apart from its name and file.
-bool sameStudy(Study a, const Study& b)
+void MainWindow::connectSession()
 {
-    a.name = b.name;
-    a.file = b.file;
-    return studyToJson(a) == studyToJson(b);
-}
-} // namespace
-
-Study MainWindow::studyForRun() const
-{
-    return m_doc->effectiveStudy();
-}
-
-std::string MainWindow::vesselsSignature() const
-{
-    std::string sig;
-    for (VesselRole role : {VesselRole::Ship, VesselRole::Boat}) {
-        try {
-            sig += vesselToJson(m_doc->vessel(role));
-        } catch (const std::exception& e) {
-            sig += std::string("error: ") + e.what(); // unreadable: compares unequal to a run
-        }
-        sig += '\n';
-    }
-    return sig;
-}
-
-void MainWindow::updateResultsAfterEdit()
-{
-    if (!m_results || !m_doc->hasStudy() || m_runTask)
-        return;
-    const Study& b = m_doc->study();
-    Study a = m_results->setup.study;
-    if (vesselsSignature() != m_runVessels) {
-        // A vessel was edited in memory since the run: motions and panels may change.
-        m_whatIfTimer->stop();
-        m_resultsStale = true;
-        m_polar->setInfoText(resultsInfoText());
-        return;
-    }
-    if (sameStudy(a, b)) {
-        m_whatIfTimer->stop(); // e.g. undone back to what is shown
-        if (m_resultsStale) {
-            m_resultsStale = false;
-            m_polar->setInfoText(resultsInfoText());
-        }
-        return;
-    }
-    m_resultsStale = false;
-    a.limits = b.limits;
-    a.statistic = b.statistic;
-    if (sameStudy(a, b)) {
-        // Limits or statistic only: the RMS statistics stand; only the grids' limits, the
-        // statistic they are given in and the operability change (milliseconds).
-        QElapsedTimer t;
-        t.start();
-        try {
-            const OperatorLimits limits = studyLimits(b);
-            m_results->grids = allLarPolarGrids(m_results->statistics, studyStatistic(b), &limits);
-            m_results->setup.study.limits = b.limits;
-            m_results->setup.study.statistic = b.statistic;
-        } catch (const std::exception& e) {
-            appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
-            return;
-        }
-        showResults(); // the shown plots (and the operability map) with the new limits
-        m_whatIfNote = tr("Limits changed: grids and operability recomputed in %1 ms from the "
-                          "kept statistics (no panel solve, no motions; hydrodynamics from the "
-                          "last run).")
-                           .arg(t.nsecsElapsed() / 1e6, 0, 'f', 1);
+    connect(m_session, &SessionAdapter::taskStarted, this,
+            [this](BackgroundTask* task) { trackTask(task, true); });
+    connect(m_session, &SessionAdapter::runFinished, this, &MainWindow::runFinished);
+    connect(m_session, &SessionAdapter::resultsUpdated, this, [this](Invalidation work, double ms) {
+        m_whatIfNote =
+            work == Invalidation::Limits
+                ? tr("Limits changed: grids and operability recomputed in %1 ms from the kept "
+                     "statistics (no panel solve, no motions; hydrodynamics from the last run).")
+                      .arg(ms, 0, 'f', 1)
+                : tr("Sea state changed: motions and statistics recomputed in %1 ms from the "
+                     "kept panel solutions (no panel solve).")
+                      .arg(ms, 0, 'f', 0);
         m_statusText->setText(m_whatIfNote);
+        showResults(); // the shown plots (and the operability map) with the new results
+    });
+    connect(m_session, &SessionAdapter::pendingChanged, this, [this](Invalidation pending) {
+        m_resultsStale = pending >= Invalidation::Motions; // needs a run (Study > Run)
         m_polar->setInfoText(resultsInfoText());
-        return;
-    }
-    a.sea = b.sea;
-    if (sameStudy(a, b)) {
-        m_whatIfTimer->start(); // motions and statistics, in the background
-        return;
-    }
-    m_whatIfTimer->stop();
-    m_resultsStale = true;
-    m_polar->setInfoText(resultsInfoText());
-}
-
-void MainWindow::recomputeInBackground()
-{
-    if (!m_results || !m_doc->hasStudy() || m_runTask)
-        return;
-    if (m_recomputeTask) {
-        m_whatIfTimer->start(); // after the one in progress
-        return;
-    }
-    std::shared_ptr<StudyResults> base = m_results;
-    auto copy = std::make_shared<StudyResults>(*m_results);
-    Study study;
-    try {
-        study = studyForRun();
-    } catch (const std::exception& e) {
-        appendMessage(static_cast<int>(LogLevel::Error), QString::fromUtf8(e.what()));
-        return;
-    }
-    auto clock = std::make_shared<QElapsedTimer>();
-    clock->start();
-    QPointer<MainWindow> self(this);
-    m_recomputeTask = BackgroundTask::start(
-        this, tr("Recomputing motions and statistics for the new sea state"),
-        [self, base, copy, study, clock](Feedback& fb) -> std::function<void()> {
-            recomputeStatistics(*copy, study, fb); // no panel solve (pipeline.h)
-            return [self, base, copy, clock] {
-                if (!self)
-                    return;
-                self->m_recomputeTask = nullptr;
-                if (self->m_results != base)
-                    return; // a new run replaced the results meanwhile
-                self->m_results = copy;
-                self->m_whatIfNote =
-                    tr("Sea state changed: motions and statistics recomputed in %1 ms from the "
-                       "kept panel solutions (no panel solve).")
-                        .arg(clock->nsecsElapsed() / 1e6, 0, 'f', 0);
-                self->m_statusText->setText(self->m_whatIfNote);
-                self->showResults();
-                self->updateResultsAfterEdit(); // edits made meanwhile
-            };
-        },
-        [self](const QString& error, bool cancelled) {
-            if (!self)
-                return;
-            self->m_recomputeTask = nullptr;
-            self->appendMessage(static_cast<int>(cancelled ? LogLevel::Warning : LogLevel::Error),
-                                cancelled ? tr("Recompute cancelled") : error);
-            self->m_statusText->setText(cancelled ? tr("Cancelled") : error);
-        });
-    trackTask(m_recomputeTask, true);
+    });
+    connect(m_session, &SessionAdapter::failed, this, [this](const QString& error, bool cancelled) {
+        appendMessage(static_cast<int>(cancelled ? LogLevel::Warning : LogLevel::Error), error);
+        m_statusText->setText(cancelled ? tr("Cancelled") : error);
+    });
 }
 
 QString MainWindow::resultsInfoText() const
 {
-    if (!m_results)
+    const std::shared_ptr<const StudyResults> r = results();
+    if (!r)
         return {};
     QStringList parts;
-    for (const HydroProvenance& p : m_results->provenance) {
+    for (const HydroProvenance& p : r->provenance) {
         const QString where =
             p.computed == 0 ? tr("from the cache (%1 ω)").arg(p.fromCache)
             : p.fromCache == 0
@@ -1409,7 +1246,7 @@ CacheView* MainWindow::openCacheView()
 {
     auto* v = new CacheView(cachePath().toStdString(), this);
     v->setAttribute(Qt::WA_DeleteOnClose);
-    if (m_runTask || m_recomputeTask)
+    if (m_session->isRunning() || m_session->isBusy())
         v->setMaintenanceEnabled(false, tr("A study run is using the cache: wait until it ends"));
     v->show();
     return v;

@@ -44,6 +44,7 @@ class FrequencyGridEditor;
 class CacheView;
 class CraneEditor;
 class VesselEditor;
+class SessionAdapter;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -73,7 +74,9 @@ public:
 
     // ---- results (polar plots, cell charts, export, limits, cache) ----
     /// The last finished run (kept up to date by what-if recomputes); null before a run.
-    std::shared_ptr<const StudyResults> results() const { return m_results; }
+    std::shared_ptr<const StudyResults> results() const;
+    /// The study session the window shows (core/study/study_session.h behind its adapter).
+    SessionAdapter* session() const { return m_session; }
     LineChartView* raoChart() const { return m_raoChart; }
     LineChartView* spectrumChart() const { return m_spectrumChart; }
     LimitsEditor* limitsEditor() const { return m_limitsEditor; }
@@ -131,14 +134,10 @@ private:
     void addResultsMenus();
     /// Adds Edit > Ship/Boat vessel properties… Called once from buildMenus.
     void addEditorMenus();
-    /// After a study edit: limits only -> grids and operability redrawn at once (no solve);
-    /// sea state / statistic -> recomputeStatistics() in the background (no panel solve);
-    /// anything else -> the results are marked out of date.
-    void updateResultsAfterEdit();
-    /// The study with unsaved vessel edits (StudyDocument::effectiveStudy); throws davit::Error.
-    davit::Study studyForRun() const;
-    std::string vesselsSignature() const;
-    void recomputeInBackground();
+    /// The session's signals: a run finished, a what-if update (limits at once, sea state in
+    /// the background), what the shown results lack after an edit, a failure.
+    void connectSession();
+    void runFinished(double seconds);
     /// One line: where the hydrodynamics came from, timings, operable fractions.
     QString resultsInfoText() const;
 
@@ -184,17 +183,13 @@ private:
 
     int m_sceneGeneration = 0;
     int m_runningTasks = 0;
-    BackgroundTask* m_runTask = nullptr;
     BackgroundTask* m_sceneTask = nullptr;
-    std::shared_ptr<StudyResults> m_results;
+    SessionAdapter* m_session = nullptr;
     LimitsEditor* m_limitsEditor = nullptr;
     FrequencyGridEditor* m_frequencyEditor = nullptr;
-    BackgroundTask* m_recomputeTask = nullptr;
-    QTimer* m_whatIfTimer = nullptr;
     VesselEditor* m_vesselEditor = nullptr;
     QWidget* m_vesselWindow = nullptr;
     QString m_whatIfNote;        ///< how the shown results were last updated
-    std::string m_runVessels;    ///< vessels (JSON) as the last run used them
     bool m_resultsStale = false; ///< the study differs from the run beyond sea/limits
 };
 

@@ -13,7 +13,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QTemporaryDir>
 #include <QUndoCommand>
 
 namespace fs = std::filesystem;
@@ -395,25 +394,15 @@ void StudyDocument::editVessel(VesselRole role, const QString& text, const QStri
         field.isEmpty() ? QString() : QString::fromStdString(key(p)) + QLatin1Char(':') + field));
 }
 
-Study StudyDocument::effectiveStudy() const
+VesselOverrides StudyDocument::vesselOverrides() const
 {
-    Study s = m_study;
+    VesselOverrides o;
     for (VesselRole role : {VesselRole::Ship, VesselRole::Boat}) {
         if (!isVesselEdited(role))
             continue;
-        if (!m_tempDir)
-            m_tempDir = std::make_unique<QTemporaryDir>();
-        DAVIT_REQUIRE(m_tempDir->isValid(), "cannot create a temporary folder",
-                      m_tempDir->errorString().toStdString(), "",
-                      "check the temporary folder (TMPDIR) is writable");
-        Vessel v = vessel(role);
-        v.hullFile = v.hullPath(); // absolute: the copy lives elsewhere
-        const fs::path tmp = fs::path(m_tempDir->path().toStdString()) /
-                             (role == VesselRole::Ship ? "ship.json" : "boat.json");
-        writeVessel(v, tmp);
-        (role == VesselRole::Ship ? s.ship : s.boat) = tmp;
+        (role == VesselRole::Ship ? o.ship : o.boat) = m_vessels.at(key(vesselPath(role)));
     }
-    return s;
+    return o;
 }
 
 void StudyDocument::setStudyInternal(const Study& s)

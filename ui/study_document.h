@@ -28,6 +28,7 @@
 
 #include "mesh/panel_mesh.h"
 #include "motion/vessel.h"
+#include "study/setup.h"
 #include "study/study.h"
 
 #include <QObject>
@@ -39,8 +40,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-class QTemporaryDir;
 
 namespace davit::ui {
 
@@ -112,9 +111,10 @@ public:
     /// pushes the edit (merging consecutive edits of the same `field`).
     void editVessel(VesselRole role, const QString& text, const QString& field,
                     const std::function<void(Vessel&)>& change);
-    /// The study with every edited vessel written to a temporary file (absolute hull path):
-    /// what the pipeline must read to see unsaved vessel edits. Throws davit::Error.
-    Study effectiveStudy() const;
+    /// The edited vessel definitions in memory (those that differ from their file), what the
+    /// study session runs instead of the files (study/setup.h VesselOverrides; nothing is
+    /// written). Never throws.
+    VesselOverrides vesselOverrides() const;
     /// `v` written and read back by the core vessel JSON code (all of the reader's checks);
     /// throws InputError/FileError naming the key. `source` names it in the message.
     static Vessel checkedVessel(const Vessel& v, const std::string& source);
@@ -143,7 +143,6 @@ private:
     std::vector<ImportedHull> m_imported;
     /// Vessel definitions edited in this session, by absolute file path.
     std::map<std::string, Vessel> m_vessels;
-    mutable std::unique_ptr<QTemporaryDir> m_tempDir;
 };
 
 } // namespace davit::ui

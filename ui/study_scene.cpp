@@ -85,19 +85,14 @@ void appendageObjects(const Vessel& v, const QString& owner, const Eigen::Matrix
 
 } // namespace
 
-bool pipelineAvailable()
-{
-    return true;
-}
-
-SceneData buildScene(const Study& study, Feedback& feedback)
+SceneData buildScene(const Study& study, const VesselOverrides& vessels, Feedback& feedback)
 {
     SceneData scene;
     try {
         feedback.stage("loading vessels and hulls");
         // An unstable vessel is shown with its warning, so that it can be corrected; Run refuses
         // it.
-        const StudySetup setup = prepareStudy(study, StabilityRule::Report);
+        const StudySetup setup = prepareStudy(study, StabilityRule::Report, vessels);
         feedback.checkCancelled();
         feedback.progress(0.8);
         const Eigen::Matrix3d Rb =
@@ -132,30 +127,6 @@ SceneData buildScene(const Study& study, Feedback& feedback)
         scene.error = QString::fromUtf8(e.what());
     }
     return scene;
-}
-
-std::shared_ptr<StudyResults> runStudyPipeline(const Study& study, Feedback& feedback)
-{
-    PipelineOptions options;
-    try {
-        options.cachePath = defaultCachePath();
-    } catch (const std::exception&) {
-        options.cachePath.clear();
-    }
-    return std::make_shared<StudyResults>(runStudy(study, options, feedback));
-}
-
-std::vector<PolarGrid> resultGrids(const StudyResults& results, bool significant)
-{
-    const Statistic st = significant ? Statistic::Significant : Statistic::Rms;
-    // Limits from the study (the grids of the run carry them; keep them per parameter).
-    std::vector<PolarGrid> grids = allLarPolarGrids(results.statistics, st);
-    for (PolarGrid& g : grids) {
-        for (const PolarGrid& r : results.grids)
-            if (r.parameter == g.parameter && r.configuration == g.configuration)
-                g.limit = r.statistic == g.statistic ? r.limit : 0.0;
-    }
-    return grids;
 }
 
 CellCurves cellCurves(const StudyResults& results, int parameter, int speed, int heading)

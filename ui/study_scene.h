@@ -1,11 +1,13 @@
 #pragma once
-// The GUI's bridge to core/study's pipeline (core/study/pipeline.h): turns a Study into what the
-// 3D view shows (placed hulls, appendages, P and Q) and runs the study. Both are meant to run on
-// a worker thread (BackgroundTask); they never touch widgets.
+// What the 3D view shows of a study (placed hulls, appendages, P and Q; prepareStudy of
+// core/study/setup.h) and the curves behind one polar cell. buildScene is meant to run on a
+// worker thread (BackgroundTask); neither touches widgets. Running the study and its grids are
+// the study session's (ui/session_adapter.h over core/study/study_session.h).
 
 #include "base/feedback.h"
 #include "hull_view.h"
 #include "ops/polar_grid.h"
+#include "study/setup.h"
 #include "study/study.h"
 
 #include <QString>
@@ -30,16 +32,10 @@ struct SceneData {
     QString error; ///< non-empty: the study cannot be set up (missing file, overlap, ...)
 };
 
-/// Loads vessels and hulls and places the boat (prepareStudy). Never throws: problems go to
-/// SceneData::error. Honours feedback cancellation between stages.
-SceneData buildScene(const Study& study, Feedback& feedback);
-
-/// Runs the whole pipeline (throws davit::Error, CancelledError).
-std::shared_ptr<StudyResults> runStudyPipeline(const Study& study, Feedback& feedback);
-
-/// Grids of a run in the chosen statistic ("RMS" or "significant"): parameter-major,
-/// alone, interaction, free_floating, difference.
-std::vector<PolarGrid> resultGrids(const StudyResults& results, bool significant);
+/// Loads vessels and hulls and places the boat (prepareStudy; `vessels`: edited definitions in
+/// memory instead of the files). Never throws: problems go to SceneData::error. Honours
+/// feedback cancellation between stages.
+SceneData buildScene(const Study& study, const VesselOverrides& vessels, Feedback& feedback);
 
 struct CellCurves {
     QString title;
@@ -50,8 +46,5 @@ struct CellCurves {
 };
 /// RAO magnitude and response spectrum behind one polar cell (parameter index 0..8).
 CellCurves cellCurves(const StudyResults& results, int parameter, int speed, int heading);
-
-/// False when this build has no pipeline yet.
-bool pipelineAvailable();
 
 } // namespace davit::ui

@@ -1,4 +1,5 @@
-// davit-cli run STUDY --out DIR: the whole study, headless (issue 8).
+// davit-cli run STUDY --out DIR: the whole study, headless (issue 8): a study session
+// (study/study_session.h) run once, the same session the GUI shows.
 #include "cli/cli.h"
 #include "cli/plot_export.h"
 
@@ -13,6 +14,7 @@
 #include "study/pipeline.h"
 #include "study/results_io.h"
 #include "study/study.h"
+#include "study/study_session.h"
 
 #include <nlohmann/json.hpp>
 
@@ -164,16 +166,16 @@ json definitions()
     return d;
 }
 
-/// polar/operability_<configuration>.csv|png|svg and their summary.
-json writeOperability(const StudyResults& r, const fs::path& dir, bool plots)
+/// polar/operability_<configuration>.csv|png|svg and their summary (the session's maps).
+json writeOperability(const StudySession& session, const fs::path& dir, bool plots)
 {
-    const Study& st = r.setup.study;
-    const OperatorLimits limits = studyLimits(st);
+    const OperatorLimits limits = session.limits();
     std::vector<OperabilityMap> maps;
     std::vector<PolarGrid> grids;
     for (Configuration c : kConfigurations) {
-        maps.push_back(computeOperability(r.statistics, limits, c));
-        grids.push_back(maps.back().utilisationGrid(r.statistics.seaState, studyStatistic(st)));
+        OperabilityView v = session.operability(c, session.statistic());
+        maps.push_back(std::move(v.map));
+        grids.push_back(std::move(v.utilisation));
     }
     json out = json::array();
     for (std::size_t k = 0; k < maps.size(); ++k) {
@@ -219,7 +221,8 @@ int runRun(Args& args)
     if (noCache && cacheOpt)
         throw UsageError("--cache and --no-cache exclude each other");
 
-    const Study study = readStudy(pos[0]);
+    StudySession session(readStudy(pos[0]));
+    const Study& study = session.study();
     {
         std::error_code ec;
         if (fs::exists(*out, ec) && !fs::is_directory(*out, ec))
@@ -229,9 +232,11 @@ int runRun(Args& args)
     PipelineOptions options;
     if (!noCache)
         options.cachePath = cacheOpt ? fs::path(*cacheOpt) : defaultCachePath();
+    session.setOptions(options);
     TerminalFeedback feedback(quiet);
     const auto t0 = std::chrono::steady_clock::now();
-    const StudyResults r = runStudy(study, options, feedback);
+    session.update(feedback, true); // the GUI's Study > Run, headless
+    const StudyResults& r = *session.results();
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -276,7 +281,7 @@ int runRun(Args& args)
         params.push_back(p);
     }
     summary["parameters"] = params;
-    summary["operability"] = writeOperability(r, dir, !noPlots);
+    summary["operability"] = writeOperability(session, dir, !noPlots);
     if (!noPlots)
         plots += 2 * kConfigurationCount;
     json prov = json::array();

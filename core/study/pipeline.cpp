@@ -12,6 +12,7 @@
 #include "store/content_hash.h"
 #include "store/serialize.h"
 #include "store/sqlite_db.h"
+#include "study/invalidation.h"
 #include "study/study_motions.h"
 
 #include <Eigen/Geometry>
@@ -543,11 +544,12 @@ std::optional<store::Cache> openCache(StudyResults& r)
 
 } // namespace
 
-StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback)
+StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback,
+                      const VesselOverrides& vessels)
 {
     StudyResults r;
     feedback.stage("preparing vessels and meshes");
-    r.setup = prepareStudy(study);
+    r.setup = prepareStudy(study, StabilityRule::Require, vessels);
     r.warnings = r.setup.warnings;
     r.cachePath = options.cachePath;
     r.cacheReadOnly = options.cacheReadOnly;
@@ -568,14 +570,8 @@ StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedba
 
 void recomputeStatistics(StudyResults& r, const Study& study, Feedback& feedback)
 {
-    Study a = r.setup.study, b = study;
-    // Everything but the sea, the statistic and the limits must be unchanged.
-    a.sea = b.sea;
-    a.statistic = b.statistic;
-    a.limits = b.limits;
-    a.name = b.name;
-    a.file = b.file;
-    if (studyToJson(a) != studyToJson(b))
+    const StudyInputs ran{r.setup.study, r.setup.ship.vessel, r.setup.boat.vessel};
+    if (invalidation(ran, {study, ran.ship, ran.boat}) > Invalidation::Statistics)
         throw InputError("only the sea state, statistic and limits may change for a quick "
                          "recompute",
                          {}, {}, "run the whole study (runStudy)");
@@ -583,6 +579,31 @@ void recomputeStatistics(StudyResults& r, const Study& study, Feedback& feedback
     r.warnings = r.setup.warnings;
     std::optional<store::Cache> cache = openCache(r);
     motionsAndStatistics(r, cache ? &*cache : nullptr, feedback);
+}
+
+void recomputeGrids(StudyResults& r, const Study& study)
+{
+    const StudyInputs ran{r.setup.study, r.setup.ship.vessel, r.setup.boat.vessel};
+    if (invalidation(ran, {study, ran.ship, ran.boat}) > Invalidation::Limits)
+        throw InputError("only the statistic and the limits may change for a new drawing of the "
+                         "grids",
+                         {}, {}, "recompute the statistics (recomputeStatistics) or run the study");
+    const auto t0 = Clock::now();
+    const OperatorLimits limits = studyLimits(study); // throws before anything changes
+    std::vector<PolarGrid> grids = allLarPolarGrids(r.statistics, studyStatistic(study), &limits);
+    r.setup.study = study;
+    r.grids = std::move(grids);
+    for (ResultProvenance& p : r.resultProvenance) {
+        if (p.stage != "polar grids")
+            continue;
+        const auto stats = std::find_if(r.resultProvenance.begin(), r.resultProvenance.end(),
+                                        [](const auto& q) { return q.stage == "statistics"; });
+        if (stats != r.resultProvenance.end())
+            p.key = polarGridsKey(stats->key, study);
+        p.source = "computed";
+        p.seconds = secondsSince(t0);
+        p.storedSeconds = 0.0;
+    }
 }
 
 DatabaseReport buildDatabase(const Study& study, const DatabaseRanges& ranges,

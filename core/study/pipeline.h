@@ -112,8 +112,10 @@ struct StudyResults {
 
 /// Runs the whole pipeline. Refuses a statically unstable vessel (prepareStudy with
 /// StabilityRule::Require) before any work. The warnings say when the cache is used read-only
-/// (results computed but not stored) or a damaged cache file was set aside.
-StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback);
+/// (results computed but not stored) or a damaged cache file was set aside. `vessels`: edited
+/// definitions in memory used instead of the study's files (prepareStudy); nothing is written.
+StudyResults runStudy(const Study& study, const PipelineOptions& options, Feedback& feedback,
+                      const VesselOverrides& vessels = {});
 
 /// The study's sea (spectrum, Hs, Tp, γ and cos^{2s} spreading on its heading grid), statistic
 /// ("rms" or significant) and operator limits (the defaults of ops/limits.h overridden by the
@@ -123,12 +125,19 @@ SeaCondition studySeaCondition(const Study& study);
 Statistic studyStatistic(const Study& study);
 OperatorLimits studyLimits(const Study& study);
 
-/// What-if: the sea state, spreading, statistic or limits of `study` changed (the rest must be
-/// the same as in `results.setup.study`, else InputError): recomputes motions (roll damping is
-/// sea-dependent) and statistics from the kept panel solutions. No panel solve. Motions whose
-/// key is unchanged (e.g. only the limits or the statistic changed) are kept from `results`,
-/// other results come from the cache of results.cachePath when stored there.
+/// What-if: the sea state, spreading, statistic or limits of `study` changed (study/
+/// invalidation.h: at most Invalidation::Statistics against `results.setup`, vessels as run,
+/// else InputError): recomputes motions (roll damping is sea-dependent) and statistics from
+/// the kept panel solutions. No panel solve. Motions whose key is unchanged (e.g. only the
+/// limits or the statistic changed) are kept from `results`, other results come from the cache
+/// of results.cachePath when stored there.
 void recomputeStatistics(StudyResults& results, const Study& study, Feedback& feedback);
+
+/// What-if: only the limits or the statistic of `study` changed (at most Invalidation::Limits,
+/// else InputError): the polar grids are redone from the kept statistics, exactly as a run
+/// makes them (same function, same content key; "polar grids" provenance updated, no cache
+/// access). No motions, no statistics.
+void recomputeGrids(StudyResults& results, const Study& study);
 
 /// Ranges of the hydrodynamic database (issue 9; the reference design's defaults for ships of
 /// 100-200 m): panel solutions at encounter frequencies 0.05-5.0 rad/s by 0.05 for relative sea

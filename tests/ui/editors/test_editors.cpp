@@ -182,12 +182,13 @@ void TestEditors::vesselEditUndoSaveReopen()
     QCOMPARE(doc->vessel(VesselRole::Boat).mass, 7500.0);
     QVERIFY(doc->isVesselEdited(VesselRole::Boat));
     QVERIFY(doc->isModified());
-    // The pipeline's view of unsaved edits: a temporary vessel file with the absolute hull.
-    const davit::Study eff = doc->effectiveStudy();
-    QCOMPARE(davit::readVessel(eff.boat).mass, 7500.0);
-    QCOMPARE(canonicalPath(davit::readVessel(eff.boat).hullPath()),
-             canonicalPath(original.hullPath()));
-    QCOMPARE(eff.ship, doc->study().ship);
+    // The session's view of unsaved edits: the edited definition in memory (no file), the
+    // unedited ship from its file.
+    const davit::VesselOverrides eff = doc->vesselOverrides();
+    QVERIFY(eff.boat.has_value());
+    QVERIFY(!eff.ship.has_value());
+    QCOMPARE(eff.boat->mass, 7500.0);
+    QCOMPARE(canonicalPath(eff.boat->hullPath()), canonicalPath(original.hullPath()));
     QVERIFY(w.waitIdle(60000));
 }
 

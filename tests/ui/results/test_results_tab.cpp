@@ -563,7 +563,7 @@ void TestResultsTab::secondRunFromCache()
 void TestResultsTab::unsavedVesselEditIsRun()
 {
     // An unsaved vessel edit (in memory only) marks the results out of date, and Study > Run
-    // uses the edited vessel (StudyDocument::effectiveStudy), not the file on disk. A mass
+    // uses the edited vessel (StudyDocument::vesselOverrides, in memory), not the file on disk. A mass
     // change keeps the hull and draft, so every panel solution still comes from the cache.
     const double mass = m_w->results()->setup.boat.vessel.mass;
     m_w->document()->editVessel(VesselRole::Boat, QStringLiteral("Boat mass"),

@@ -13,3 +13,5 @@ davit_add_test(NAME test_crane SOURCES test_crane.cpp LIBS davit_study LABELS un
 # truncated grids, free-floating boat; the box pair of test_pipeline_cache, four runs.
 davit_add_test(NAME test_pipeline_lar SOURCES test_pipeline_lar.cpp LIBS davit_study
                LABELS unit TIMEOUT 300)
+# What an edit invalidates (issue 18): study and vessel fields against study/invalidation.h.
+davit_add_test(NAME test_invalidation SOURCES test_invalidation.cpp LIBS davit_study LABELS unit)
