@@ -5,6 +5,7 @@
 #include "base/error.h"
 #include "base/text.h"
 #include "base/units.h"
+#include "hydro/bem/placement.h"
 #include "hydro/bem/solver.h"
 #include "hydro/io/atomic_file.h"
 #include "motion/alongside.h"
@@ -34,7 +35,8 @@ constexpr const char* kUsage =
     "                         [--no-speed-correction] [--quiet]\n"
     "\n"
     "Solves the panel method for the vessel (and OTHER placed at x, y, z in VESSEL's axes,\n"
-    "turned by yawDeg; default: alongside to starboard with a 1.5 m gap), then the coupled\n"
+    "turned by yawDeg; default: alongside to starboard, 1.5 m gap at the waterline as in\n"
+    "`run`), then the coupled\n"
     "equations of motion at every speed (knots), heading (relative sea direction μ in degrees:\n"
     "0 following, 90 from starboard, 180 head seas) and wave frequency ω (rad/s). The panel\n"
     "method is run at the ω list and on a 0.1 rad/s grid covering the encounter frequencies.\n"
@@ -134,10 +136,10 @@ int runMotions(cli::Args& args)
             b.position = Eigen::Vector3d(v[0], v[1], v[2]);
             b.yaw = v.size() == 4 ? degToRad(v[3]) : 0.0;
         } else {
-            // Alongside to starboard, 1.5 m between the waterlines' widest points.
-            const double yA = placed[0].prepared.hydrostatics.lower.y();
-            const double yB = b.prepared.hydrostatics.upper.y();
-            b.position = Eigen::Vector3d(0.0, yA - 1.5 - yB, 0.0);
+            // Alongside to starboard, 1.5 m at the waterline at the boat's station x = 0: the
+            // placement rule of `run` (bem::placeAlongside).
+            b.position =
+                bem::placeAlongside(placed[0].prepared.bem, b.prepared.bem, true, 1.5, 0.0, 0.0);
         }
         placed.push_back(std::move(b));
     }
