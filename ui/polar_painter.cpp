@@ -1,5 +1,6 @@
 #include "polar_painter.h"
 
+#include "base/units.h"
 #include "ops/lar_parameters.h"
 
 #include <QFont>
@@ -15,9 +16,6 @@
 namespace davit::ui {
 
 namespace {
-
-constexpr double kKnotMs = 0.514444; // conventions.md
-constexpr double kPiD = 3.14159265358979323846;
 
 QString qs(const std::string& s)
 {
@@ -39,7 +37,7 @@ AxisBounds speedBoundsKn(const std::vector<double>& speedsMs)
     const std::size_t n = speedsMs.size();
     std::vector<double> s(n);
     for (std::size_t i = 0; i < n; ++i)
-        s[i] = speedsMs[i] / kKnotMs;
+        s[i] = speedsMs[i] / kKnot;
     b.lo.resize(n);
     b.hi.resize(n);
     if (n == 1) {
@@ -63,7 +61,7 @@ AxisBounds headingBoundsDeg(const std::vector<double>& headingsRad)
     const std::size_t n = headingsRad.size();
     std::vector<double> h(n);
     for (std::size_t j = 0; j < n; ++j)
-        h[j] = headingsRad[j] * 180.0 / kPiD;
+        h[j] = headingsRad[j] * 180.0 / kPi;
     b.lo.resize(n);
     b.hi.resize(n);
     if (n == 1) {
@@ -105,7 +103,7 @@ double qtAngle(double muDeg)
 
 QPointF polarPoint(const QPointF& c, double r, double muDeg)
 {
-    const double a = qtAngle(muDeg) * kPiD / 180.0;
+    const double a = qtAngle(muDeg) * kPi / 180.0;
     return {c.x() + r * std::cos(a), c.y() - r * std::sin(a)};
 }
 
@@ -174,7 +172,7 @@ double markRadius(const AxisBounds& sb, const AxisBounds& hb, std::size_t i, std
 {
     const double depth = (sb.hi[i] - sb.lo[i]) * scale;
     const double mid = 0.5 * (sb.lo[i] + sb.hi[i]) * scale;
-    const double arc = mid * (hb.hi[j] - hb.lo[j]) * kPiD / 180.0;
+    const double arc = mid * (hb.hi[j] - hb.lo[j]) * kPi / 180.0;
     return std::clamp(0.2 * std::min(depth, arc), 1.5, 0.45 * f);
 }
 
@@ -277,7 +275,7 @@ QColor PolarPainter::colourOf(double value, const PolarGrid& grid, const PolarPa
 
 double PolarPainter::screenAngleDeg(double muRad)
 {
-    double t = 180.0 - muRad * 180.0 / kPiD;
+    double t = 180.0 - muRad * 180.0 / kPi;
     t = std::fmod(t, 360.0);
     if (t < 0)
         t += 360.0;
@@ -325,7 +323,7 @@ PolarCell PolarPainter::cellAt(const QPointF& p, const QRectF& rect, const Polar
         if (speedKn >= sb.lo[i] && speedKn < sb.hi[i])
             cell.speed = static_cast<int>(i);
     // Qt angle α = atan2(dy, dx) (counter-clockwise from 3 o'clock) and μ = α + 90°.
-    const double mu = std::atan2(dy, dx) * 180.0 / kPiD + 90.0;
+    const double mu = std::atan2(dy, dx) * 180.0 / kPi + 90.0;
     const AxisBounds hb = headingBoundsDeg(grid.headings);
     for (std::size_t j = 0; j < hb.lo.size(); ++j) {
         for (double shift : {-360.0, 0.0, 360.0}) {

@@ -1,5 +1,6 @@
 #include "polar_view.h"
 
+#include "base/units.h"
 #include "ops/cell_flags.h"
 #include "polar_policy.h"
 
@@ -15,8 +16,6 @@
 namespace davit::ui {
 
 namespace {
-constexpr double kKnotMs = 0.514444;
-constexpr double kPiD = 3.14159265358979323846;
 QString hint()
 {
     return PolarCompareWidget::tr(
@@ -51,8 +50,8 @@ QString PolarView::describeCell(const PolarCell& c) const
     const double v = m_grid.values(c.speed, c.heading);
     QString text =
         QStringLiteral("%1 kn, μ %2°: %3 %4 (%5)")
-            .arg(m_grid.speeds[static_cast<std::size_t>(c.speed)] / kKnotMs, 0, 'g', 3)
-            .arg(m_grid.headings[static_cast<std::size_t>(c.heading)] * 180.0 / kPiD, 0, 'f', 0)
+            .arg(m_grid.speeds[static_cast<std::size_t>(c.speed)] / kKnot, 0, 'g', 3)
+            .arg(m_grid.headings[static_cast<std::size_t>(c.heading)] * 180.0 / kPi, 0, 'f', 0)
             .arg(std::isfinite(v) ? QString::number(v, 'g', 3) : QStringLiteral("no data"))
             .arg(QString::fromStdString(m_grid.unit), QString::fromStdString(m_grid.statistic));
     // The cell's flags with their reasons (ops/cell_flags.h), as the CSV and summary.json.

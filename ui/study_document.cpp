@@ -1,9 +1,10 @@
 #include "study_document.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/log.h"
 #include "base/paths.h"
-#include "hydro/io/atomic_file.h"
+#include "base/units.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_ops.h"
 
@@ -21,7 +22,6 @@ namespace davit::ui {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr const char* kHullsKey = "imported_hulls";
 
 using VesselMap = std::map<std::string, Vessel>;
@@ -127,7 +127,8 @@ PanelMesh transformedMesh(PanelMesh m, double scale, const Eigen::Vector3d& offs
     if (m.nPanels() == 0)
         return m;
     m.scale(scale);
-    m.transform(rotationXYZ(rotationDeg.x() * kDeg, rotationDeg.y() * kDeg, rotationDeg.z() * kDeg),
+    m.transform(rotationXYZ(degToRad(rotationDeg.x()), degToRad(rotationDeg.y()),
+                            degToRad(rotationDeg.z())),
                 offset);
     return m;
 }

@@ -2,6 +2,7 @@
 
 #include "base/error.h"
 #include "base/paths.h"
+#include "base/units.h"
 
 #include "ops/lar_statistics.h"
 #include "study/pipeline.h"
@@ -30,7 +31,7 @@ PanelMesh disc(const Eigen::Vector3d& c, double d)
     std::vector<Panel> panels;
     const int n = 16;
     for (int k = 0; k < n; ++k) {
-        const double a = 2 * 3.14159265358979323846 * k / n;
+        const double a = 2 * kPi * k / n;
         pts.push_back(c + Eigen::Vector3d(0, 0.5 * d * std::cos(a), 0.5 * d * std::sin(a)));
     }
     for (int k = 0; k < n; ++k) {
@@ -158,12 +159,10 @@ CellCurves cellCurves(const StudyResults& results, int parameter, int speed, int
     c.spectrumAlone = larResponseSpectrum(tf, sea, Configuration::Alone, p, speed, heading);
     c.spectrumInteraction =
         larResponseSpectrum(tf, sea, Configuration::Interaction, p, speed, heading);
-    c.title =
-        QStringLiteral("%1 at %2 kn, μ %3°")
-            .arg(QString::fromLatin1(info.label))
-            .arg(tf.speeds[static_cast<std::size_t>(speed)] / 0.514444, 0, 'g', 3)
-            .arg(tf.headings[static_cast<std::size_t>(heading)] * 180.0 / 3.14159265358979323846, 0,
-                 'f', 0);
+    c.title = QStringLiteral("%1 at %2 kn, μ %3°")
+                  .arg(QString::fromLatin1(info.label))
+                  .arg(msToKnots(tf.speeds[static_cast<std::size_t>(speed)]), 0, 'g', 3)
+                  .arg(radToDeg(tf.headings[static_cast<std::size_t>(heading)]), 0, 'f', 0);
     return c;
 }
 

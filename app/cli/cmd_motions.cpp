@@ -7,7 +7,7 @@
 #include "base/units.h"
 #include "hydro/bem/placement.h"
 #include "hydro/bem/solver.h"
-#include "hydro/io/atomic_file.h"
+#include "base/atomic_file.h"
 #include "motion/alongside.h"
 #include "motion/coefficients.h"
 #include "motion/forward_speed.h"

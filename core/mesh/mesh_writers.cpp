@@ -1,6 +1,7 @@
 // The mesh writers of mesh/mesh_io.h (the readers are in mesh_io.cpp).
 #include "mesh/mesh_io.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/text.h"
 
@@ -19,29 +20,6 @@ namespace davit {
 
 namespace {
 
-void writeAtomically(const fs::path& path, const std::string& data)
-{
-    const fs::path tmp = path.string() + ".tmp~";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw FileError(path.string(), 0, "cannot create the output file",
-                            "check that the folder exists and is writable");
-        out.write(data.data(), static_cast<std::streamsize>(data.size()));
-        out.close();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw FileError(path.string(), 0, "writing failed (disk full?)");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw FileError(path.string(), 0, "cannot replace the output file: " + ec.message());
-    }
-}
 void appendNumber(std::string& s, double v)
 {
     char buf[40];
@@ -77,7 +55,7 @@ void writeGdf(const PanelMesh& mesh, const fs::path& path, double ulen, double g
             s += '\n';
         }
     }
-    writeAtomically(path, s);
+    writeFileAtomically(path, s);
 }
 
 void writeNemoh(const PanelMesh& mesh, const fs::path& path)
@@ -97,7 +75,7 @@ void writeNemoh(const PanelMesh& mesh, const fs::path& path)
                  (k < 3 ? " " : "\n");
     }
     s += "0 0 0 0\n";
-    writeAtomically(path, s);
+    writeFileAtomically(path, s);
 }
 
 void writeStl(const PanelMesh& mesh, const fs::path& path, bool binary)
@@ -153,7 +131,7 @@ void writeStl(const PanelMesh& mesh, const fs::path& path, bool binary)
         }
         s += "endsolid davit\n";
     }
-    writeAtomically(path, s);
+    writeFileAtomically(path, s);
 }
 
 void writeMesh(const PanelMesh& mesh, const fs::path& path)

@@ -1,5 +1,6 @@
 #include "motion/vessel.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/input_file.h"
 #include "base/json_reader.h"
@@ -415,29 +416,7 @@ std::string vesselToJson(const Vessel& v)
 
 void writeVessel(const Vessel& vessel, const std::filesystem::path& path)
 {
-    const std::string text = vesselToJson(vessel);
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw FileError(path.string(), 0, "cannot write the vessel file",
-                            "check the folder exists and is writable");
-        out << text;
-        out.close();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw FileError(path.string(), 0, "writing the vessel file failed",
-                            "check free disk space");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw FileError(path.string(), 0, "cannot replace the vessel file: " + ec.message());
-    }
+    writeFileAtomically(path, vesselToJson(vessel));
 }
 
 } // namespace davit

@@ -1,8 +1,8 @@
 #include "study/results_io.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/units.h"
-#include "hydro/io/atomic_file.h"
 #include "ops/cell_flags.h"
 #include "ops/lar_parameters.h"
 
@@ -16,17 +16,16 @@ namespace davit {
 
 namespace fs = std::filesystem;
 
-void writeFileAtomically(const fs::path& path, const std::string& text)
+namespace {
+/// A result file: its folder is made when missing (DIR/polar of a run).
+void writeResultFile(const fs::path& path, const std::string& text)
 {
     std::error_code ec;
     if (path.has_parent_path())
         fs::create_directories(path.parent_path(), ec);
-    AtomicFile file(path); // temporary beside the target, renamed by commit()
-    file.write(text);
-    file.commit();
+    writeFileAtomically(path, text);
 }
 
-namespace {
 const char* kHeadingNote =
     "# heading_deg is the relative sea direction mu: direction the waves travel, from the "
     "ship's x axis counter-clockwise; 0 following, 90 from starboard, 180 head seas\n";
@@ -74,7 +73,7 @@ void writePolarCsv(const PolarGrid& g, const fs::path& path)
             s << buf << cellFlagNames(g.flagsAt(static_cast<long>(i), static_cast<long>(j)))
               << "\n";
         }
-    writeFileAtomically(path, s.str());
+    writeResultFile(path, s.str());
 }
 
 PolarGrid readPolarCsv(const fs::path& path)
@@ -210,7 +209,7 @@ void writeOperabilityCsv(const OperabilityMap& m, const PolarGrid& u, const Oper
                           p >= 0 ? larParameters()[static_cast<std::size_t>(p)].name : "");
             s << buf << cellFlagNames(u.flagsAt(i, j)) << "\n";
         }
-    writeFileAtomically(path, s.str());
+    writeResultFile(path, s.str());
 }
 
 } // namespace davit

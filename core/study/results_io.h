@@ -7,8 +7,10 @@
 //                                               maxima and where they occur, provenance
 // The flags column holds the names of the cell's flags (ops/cell_flags.h) joined by ';',
 // empty when the cell has none.
-// Every file is written to a temporary name and renamed: no half-written file remains.
+// Every file is written to a temporary name and renamed (base/atomic_file.h): no half-written
+// file remains. The writers create the file's folder when it is missing.
 
+#include "base/atomic_file.h" // writeFileAtomically, for the callers of these writers
 #include "ops/limits.h"
 #include "ops/polar_grid.h"
 
@@ -32,9 +34,6 @@ PolarGrid readPolarCsv(const std::filesystem::path& path);
 /// limit is enabled) and flags (the governing parameter's).
 void writeOperabilityCsv(const OperabilityMap& map, const PolarGrid& utilisation,
                          const OperatorLimits& limits, const std::filesystem::path& path);
-
-/// Writes `text` to `path` atomically (temporary file + rename). Throws FileError.
-void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 /// File stem of a grid: "<parameter>_<configuration>".
 std::string polarFileStem(const PolarGrid& grid);

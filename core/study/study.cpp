@@ -1,5 +1,6 @@
 #include "study/study.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/input_file.h"
 #include "base/json_reader.h"
@@ -430,29 +431,7 @@ void writeStudy(const Study& study, const fs::path& path)
 {
     study.validate();
     const fs::path abs = fs::absolute(path);
-    const std::string text = studyToJson(study, abs.parent_path());
-    const fs::path tmp = abs.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw FileError(abs.string(), 0, "cannot write the study file",
-                            "check the folder exists and is writable");
-        out << text;
-        out.close();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw FileError(abs.string(), 0, "writing the study file failed",
-                            "check free disk space");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, abs, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw FileError(abs.string(), 0, "could not replace the study file: " + ec.message(),
-                        "check permissions");
-    }
+    writeFileAtomically(abs, studyToJson(study, abs.parent_path()));
 }
 
 fs::path demoStudyPath()

@@ -1,9 +1,9 @@
 #include "study/study_simulation.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/units.h"
 #include "base/version.h"
-#include "hydro/io/atomic_file.h"
 #include "mesh/stability.h"
 #include "motion/coefficients.h"
 #include "motion/forward_speed.h"
@@ -458,7 +458,7 @@ void checkSimulationRequest(const Study& st, const SimulationRequest& q)
 {
     if (speedIndex(st, q.speed) < 0)
         throw InputError("--speed-kn " + num(msToKnots(q.speed)) + " is not a speed of the study",
-                         num(msToKnots(q.speed)) + " kn", listOf(st.speeds, 1.0 / 0.514444) + " kn",
+                         num(msToKnots(q.speed)) + " kn", listOf(st.speeds, 1.0 / kKnot) + " kn",
                          "give one of the study's speeds_kn or add it to the study");
     if (headingIndex(st, q.heading) < 0)
         throw InputError("--heading-deg " + num(radToDeg(q.heading)) +

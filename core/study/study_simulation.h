@@ -51,6 +51,7 @@
 // Units: SI inside (roll in rad); the files use the edge units of ops/lar_parameters.h.
 
 #include "base/feedback.h"
+#include "base/units.h"
 #include "ops/lar_parameters.h"
 #include "study/pipeline.h"
 #include "study/study.h"
@@ -67,11 +68,11 @@
 namespace davit {
 
 struct SimulationRequest {
-    double speed = 0.0;                      ///< m/s, one of the study's speeds
-    double heading = 3.14159265358979323846; ///< rad, μ, one of the study's headings
-    double duration = 1800.0;                ///< s
-    std::uint64_t seed = 1;                  ///< of the irregular sea
-    double timeStep = 0.05;                  ///< s
+    double speed = 0.0;       ///< m/s, one of the study's speeds
+    double heading = kPi;     ///< rad, μ, one of the study's headings
+    double duration = 1800.0; ///< s
+    std::uint64_t seed = 1;   ///< of the irregular sea
+    double timeStep = 0.05;   ///< s
     Configuration configuration = Configuration::Interaction;
     bool linear = false;    ///< true: linearised roll damping and linear restoring
     int nFrequencies = 400; ///< wave components per direction

@@ -21,6 +21,7 @@
 // for ω_e < 0 (following seas) this is the same real signal as with |ω_e| and H̄.
 
 #include "base/feedback.h"
+#include "base/units.h"
 #include "seaway/spectrum.h"
 #include "seaway/spreading.h"
 
@@ -44,8 +45,8 @@ struct WaveComponent {
 };
 
 struct IrregularSeaOptions {
-    double meanHeading = 3.14159265358979323846; ///< μ̄, rad (default head seas)
-    double speed = 0.0;                          ///< U, m/s
+    double meanHeading = kPi; ///< μ̄, rad (default head seas)
+    double speed = 0.0;       ///< U, m/s
     DirectionalSpreading spreading = DirectionalSpreading::longCrested();
     int nFrequencies = 200; ///< per direction
     double omegaMin = 0.0;  ///< rad/s; 0 = 0.1 % point of the spectrum

@@ -2,7 +2,7 @@
 
 #include "base/error.h"
 #include "base/units.h"
-#include "hydro/io/atomic_file.h"
+#include "base/atomic_file.h"
 
 #include <Eigen/Eigenvalues>
 

@@ -4,7 +4,7 @@
 #include "base/error.h"
 #include "base/units.h"
 #include "base/version.h"
-#include "hydro/io/atomic_file.h"
+#include "base/atomic_file.h"
 #include "hydro/io/hydro_files.h"
 
 #include <nlohmann/json.hpp>

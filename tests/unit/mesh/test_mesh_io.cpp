@@ -126,7 +126,10 @@ private slots:
         QVERIFY(std::abs(eBin) < 1e-6);
         // Merged vertices: the triangulated box has the same vertices as the quad box.
         QCOMPARE(b.nVertices(), m.nVertices());
-        QVERIFY(!fs::exists(tempPath("a.stl").string() + ".tmp~"));
+        // Written through base/atomic_file.h: no temporary (<file>.tmp-<pid>-<n>) is left.
+        for (const auto& e : fs::directory_iterator(tempPath("a.stl").parent_path()))
+            QVERIFY2(e.path().filename().string().find(".tmp") == std::string::npos,
+                     e.path().c_str());
     }
 
     void writeFailureLeavesNothing()

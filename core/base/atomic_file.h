@@ -1,7 +1,11 @@
 #pragma once
-// A file written under a temporary name in the target's folder and renamed onto the target only
-// by commit(), so that readers never see a half-written file. Destroying an uncommitted
-// AtomicFile removes the temporary. Used by the hydro writers (hydro/io/hydro_files.h).
+// The one way Davit writes a file (issue 18): under a temporary name in the target's folder,
+// renamed onto the target only by commit(), so that readers never see a half-written file and
+// a failed write leaves the previous file as it was. Destroying an uncommitted AtomicFile
+// removes the temporary. Used by every writer: meshes, vessels, studies, hydro files, results,
+// time series.
+// Errors: FileError naming the target, the system's reason and the fix (the folder must exist:
+// nothing here creates folders).
 
 #include <cstdio>
 #include <filesystem>
@@ -39,5 +43,8 @@ private:
     std::FILE* m_file = nullptr;
     bool m_committed = false;
 };
+
+/// Writes `text` to `path` through an AtomicFile (the folder must exist). Throws FileError.
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 } // namespace davit

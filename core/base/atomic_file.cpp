@@ -1,4 +1,4 @@
-#include "hydro/io/atomic_file.h"
+#include "base/atomic_file.h"
 
 #include "base/error.h"
 
@@ -91,6 +91,13 @@ void AtomicFile::commit()
                         "cannot rename the finished file into place (" + ec.message() + ")",
                         "check permissions of the folder");
     m_committed = true;
+}
+
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text)
+{
+    AtomicFile file(path);
+    file.write(text);
+    file.commit();
 }
 
 } // namespace davit
