@@ -1,9 +1,10 @@
 #include "study_document.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/log.h"
 #include "base/paths.h"
-#include "hydro/io/atomic_file.h"
+#include "base/units.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_ops.h"
 
@@ -13,7 +14,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QTemporaryDir>
 #include <QUndoCommand>
 
 namespace fs = std::filesystem;
@@ -22,7 +22,6 @@ namespace davit::ui {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr const char* kHullsKey = "imported_hulls";
 
 using VesselMap = std::map<std::string, Vessel>;
@@ -128,7 +127,8 @@ PanelMesh transformedMesh(PanelMesh m, double scale, const Eigen::Vector3d& offs
     if (m.nPanels() == 0)
         return m;
     m.scale(scale);
-    m.transform(rotationXYZ(rotationDeg.x() * kDeg, rotationDeg.y() * kDeg, rotationDeg.z() * kDeg),
+    m.transform(rotationXYZ(degToRad(rotationDeg.x()), degToRad(rotationDeg.y()),
+                            degToRad(rotationDeg.z())),
                 offset);
     return m;
 }
@@ -395,25 +395,15 @@ void StudyDocument::editVessel(VesselRole role, const QString& text, const QStri
         field.isEmpty() ? QString() : QString::fromStdString(key(p)) + QLatin1Char(':') + field));
 }
 
-Study StudyDocument::effectiveStudy() const
+VesselOverrides StudyDocument::vesselOverrides() const
 {
-    Study s = m_study;
+    VesselOverrides o;
     for (VesselRole role : {VesselRole::Ship, VesselRole::Boat}) {
         if (!isVesselEdited(role))
             continue;
-        if (!m_tempDir)
-            m_tempDir = std::make_unique<QTemporaryDir>();
-        DAVIT_REQUIRE(m_tempDir->isValid(), "cannot create a temporary folder",
-                      m_tempDir->errorString().toStdString(), "",
-                      "check the temporary folder (TMPDIR) is writable");
-        Vessel v = vessel(role);
-        v.hullFile = v.hullPath(); // absolute: the copy lives elsewhere
-        const fs::path tmp = fs::path(m_tempDir->path().toStdString()) /
-                             (role == VesselRole::Ship ? "ship.json" : "boat.json");
-        writeVessel(v, tmp);
-        (role == VesselRole::Ship ? s.ship : s.boat) = tmp;
+        (role == VesselRole::Ship ? o.ship : o.boat) = m_vessels.at(key(vesselPath(role)));
     }
-    return s;
+    return o;
 }
 
 void StudyDocument::setStudyInternal(const Study& s)
