@@ -14,6 +14,7 @@
 #include <QtTest>
 
 #include "base/feedback.h"
+#include "ops/cell_flags.h"
 #include "ops/lar_statistics.h"
 #include "study/pipeline.h"
 #include "study/study.h"
@@ -148,12 +149,16 @@ private slots:
         const QJsonObject crane = r.summary.value(QStringLiteral("crane")).toObject();
         QVERIFY(crane.value(QStringLiteral("over_the_lifting_point")).toBool());
         QVERIFY(crane.value(QStringLiteral("warnings")).toArray().isEmpty());
-        QCOMPARE(r.summary.value(QStringLiteral("definitions"))
-                     .toObject()
-                     .value(QStringLiteral("cell_flags"))
-                     .toArray()
-                     .size(),
-                 8);
+        // summary.json defines every cell flag of core/ops/cell_flags.h, in bit order, by name
+        // (the reader of a flags column needs all of them; issue 16 added statically_unstable).
+        const QJsonArray flagDefs = r.summary.value(QStringLiteral("definitions"))
+                                        .toObject()
+                                        .value(QStringLiteral("cell_flags"))
+                                        .toArray();
+        QCOMPARE(flagDefs.size(), davit::kCellFlagCount);
+        for (int i = 0; i < davit::kCellFlagCount; ++i)
+            QCOMPARE(flagDefs[i].toObject().value(QStringLiteral("name")).toString(),
+                     QString::fromLatin1(davit::cellFlagInfos()[i].name));
         // The RHIB at 12 kn runs at Fn 0.65: its cells are flagged with the reason.
         bool froude = false;
         for (const auto& p : r.summary.value(QStringLiteral("parameters")).toArray()) {
