@@ -2,12 +2,12 @@
 
 #include "cli/cli.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/text.h"
 #include "base/units.h"
 #include "hydro/bem/placement.h"
 #include "hydro/bem/solver.h"
-#include "base/atomic_file.h"
 #include "motion/alongside.h"
 #include "motion/coefficients.h"
 #include "motion/forward_speed.h"

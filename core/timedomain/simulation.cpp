@@ -1,8 +1,8 @@
 #include "timedomain/simulation.h"
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/units.h"
-#include "base/atomic_file.h"
 
 #include <Eigen/Eigenvalues>
 

@@ -1,10 +1,10 @@
 // Writers of hydro/io/hydro_files.h. Numbers are written with 12 significant digits in the CSVs
 // (round trip to ~1e-12 relative) and 9 in the WAMIT files (WAMIT itself writes 7).
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/units.h"
 #include "base/version.h"
-#include "base/atomic_file.h"
 #include "hydro/io/hydro_files.h"
 
 #include <nlohmann/json.hpp>

@@ -563,8 +563,8 @@ void TestResultsTab::secondRunFromCache()
 void TestResultsTab::unsavedVesselEditIsRun()
 {
     // An unsaved vessel edit (in memory only) marks the results out of date, and Study > Run
-    // uses the edited vessel (StudyDocument::vesselOverrides, in memory), not the file on disk. A mass
-    // change keeps the hull and draft, so every panel solution still comes from the cache.
+    // uses the edited vessel (StudyDocument::vesselOverrides, in memory), not the file on disk. A
+    // mass change keeps the hull and draft, so every panel solution still comes from the cache.
     const double mass = m_w->results()->setup.boat.vessel.mass;
     m_w->document()->editVessel(VesselRole::Boat, QStringLiteral("Boat mass"),
                                 QStringLiteral("mass"), [](Vessel& v) { v.mass *= 1.25; });
